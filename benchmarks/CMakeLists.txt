@@ -1,0 +1,10 @@
+# The `unipoint` executable. Its subcommands are the cmd_*.cc files in cli/, compiled straight into
+# the executable so that their static registrars are never dropped by the linker.
+file(GLOB UNIPOINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+add_executable(unipoint ${UNIPOINT_CLI_SOURCES})
+target_compile_options(unipoint PRIVATE ${UNIPOINT_WARNING_FLAGS})
+target_include_directories(unipoint PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(unipoint PRIVATE unipoint_core unipoint_policies CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+# put the executable at the top of the build folder: build/<preset>/unipoint
+set_target_properties(unipoint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

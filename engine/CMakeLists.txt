@@ -1,0 +1,1 @@
+# unipoint_engine: see DESIGN.md; sources arrive with their issue.

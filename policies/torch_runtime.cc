@@ -1,0 +1,44 @@
+#include "policies/torch_runtime.h"
+
+#include <ATen/Parallel.h>
+#include <ATen/Version.h>
+#include <torch/version.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace unipoint {
+
+TorchRuntimeInfo torch_runtime_info() {
+  TorchRuntimeInfo info;
+  info.version = TORCH_VERSION;
+  info.intra_op_threads = at::get_num_threads();
+  // show_config() is a multi-line build summary; keep its BLAS line only
+  std::istringstream config(at::show_config());
+  for (std::string line; std::getline(config, line);) {
+    const auto pos = line.find("BLAS_INFO=");
+    if (pos != std::string::npos) {
+      info.blas = line.substr(pos + 10);
+      const auto comma = info.blas.find(',');
+      if (comma != std::string::npos) info.blas.resize(comma);
+      break;
+    }
+  }
+  if (info.blas.empty()) info.blas = "unknown";
+  // Debian's libtorch is built against the generic libblas.so.3; which implementation that
+  // resolves to (OpenBLAS or the ~40x slower reference BLAS) is only visible in the process map
+  std::ifstream maps("/proc/self/maps");
+  for (std::string line; std::getline(maps, line);) {
+    const auto slash = line.find('/');
+    if (slash == std::string::npos) continue;
+    const std::string path = line.substr(slash);
+    if (path.find("libblas") != std::string::npos || path.find("libopenblas") != std::string::npos) {
+      info.blas += " -> " + std::filesystem::canonical(path).string();
+      break;
+    }
+  }
+  return info;
+}
+
+}  // namespace unipoint

@@ -1,0 +1,1 @@
+# unipoint_robots: see DESIGN.md; sources arrive with their issue.

@@ -1,0 +1,1 @@
+# unipoint_sensors: see DESIGN.md; sources arrive with their issue.

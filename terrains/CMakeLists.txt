@@ -1,0 +1,1 @@
+# unipoint_terrains: see DESIGN.md; sources arrive with their issue.
