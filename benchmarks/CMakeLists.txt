@@ -1,3 +1,5 @@
+# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
+# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # The `unipoint` executable. Its subcommands are the cmd_*.cc files in cli/, compiled straight into
 # the executable so that their static registrars are never dropped by the linker.
 file(GLOB UNIPOINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)

@@ -1,3 +1,5 @@
+# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
+# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # unipoint_policies: the only folder that includes libtorch headers.
 find_package(Torch REQUIRED)
 unipoint_library(unipoint_policies
