@@ -10,3 +10,11 @@ target_link_libraries(unipoint PRIVATE unipoint_core unipoint_policies CLI11::CL
                       nlohmann_json::nlohmann_json)
 # put the executable at the top of the build folder: build/<preset>/unipoint
 set_target_properties(unipoint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(UNIPOINT_BUILD_TESTS)
+  # the CLI starts, reports its libraries, and libtorch really runs on OpenBLAS (the reference
+  # BLAS is ~40x slower and would silently make training and the compute table meaningless)
+  add_test(NAME cli.version COMMAND unipoint --version)
+  set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION
+    "Bullet +3\\.[0-9]+.*Embree +3\\.[0-9.]+.*libtorch [0-9.]+ \\(BLAS [^\n]*openblas")
+endif()

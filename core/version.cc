@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "core/git_commit_generated.h"
 #include "core/version_generated.h"
 
 namespace unipoint {
