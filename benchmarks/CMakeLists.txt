@@ -18,3 +18,7 @@ if(UNIPOINT_BUILD_TESTS)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION
     "Bullet +3\\.[0-9]+.*Embree +3\\.[0-9.]+.*libtorch [0-9.]+ \\(BLAS [^\n]*openblas")
 endif()
+
+if(UNIPOINT_BUILD_PERF)
+  add_subdirectory(perf)
+endif()
