@@ -1,3 +1,4 @@
-# unipoint_sensors: see DESIGN.md; sources arrive with their issue.
-# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
-# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
+# unipoint_sensors: ray-cast sensors (issue 6) and the point pipeline (issue 7).
+unipoint_library(unipoint_sensors
+  SOURCES box_B.cc point_fusion.cc point_pipeline.cc token_stack.cc voxel_grid.cc voxel_sampler.cc
+  PUBLIC_DEPS unipoint_core Eigen3::Eigen)

@@ -1,0 +1,56 @@
+#pragma once
+// Dense voxel grid over the crop box: each occupied voxel is replaced by the mean of its points.
+// The box is small and fixed (24 x 14 x 16 = 5,376 cells at 0.1 m), so a dense array beats
+// hashing: no allocation per frame, and clearing touches only the cells the last frame occupied.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sensors/box_B.h"
+#include "sensors/point_cloud.h"
+
+namespace unipoint {
+
+class VoxelGrid {
+ public:
+  // `voxel_m` must divide the box extents to within 1e-4 m (the paper's 0.05, 0.1, 0.2 m do).
+  VoxelGrid(const BoxB& crop_B, float voxel_m);
+
+  // Empties the grid (O(occupied cells)).
+  void clear();
+  // Adds base-frame points; points outside the half-open crop box are ignored.
+  // Returns how many were inside.
+  std::size_t add(std::span<const Point> points_B);
+  std::size_t add(const Eigen::Vector3f& p_B);
+
+  // Occupied cells in ascending linear-index order (canonical: independent of point order).
+  std::span<const std::uint32_t> occupied() const;
+  // Mean of the points in a cell (base frame, m).
+  Eigen::Vector3f mean_B(std::uint32_t cell) const;
+  std::uint32_t count(std::uint32_t cell) const { return cells_[cell].count; }
+
+  // Linear index of the cell holding p_B, or -1 when outside the crop box.
+  std::int64_t cell_of(const Eigen::Vector3f& p_B) const;
+
+  const Eigen::Vector3i& dims() const { return dims_; }
+  float voxel_m() const { return voxel_m_; }
+  const BoxB& crop_B() const { return crop_B_; }
+
+ private:
+  struct Cell {
+    double sum[3] = {0, 0, 0};  // double: means stay exact for thousands of points per cell
+    std::uint32_t count = 0;
+  };
+
+  BoxB crop_B_;
+  float voxel_m_;
+  Eigen::Vector3i dims_;
+  std::vector<Cell> cells_;
+  mutable std::vector<std::uint32_t> occupied_;  // in first-hit order until sorted
+  mutable bool occupied_sorted_ = true;
+};
+
+}  // namespace unipoint
