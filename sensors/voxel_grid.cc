@@ -23,6 +23,8 @@ VoxelGrid::VoxelGrid(const BoxB& crop_B, float voxel_m) : crop_B_(crop_B), voxel
     }
     dims_[a] = static_cast<int>(rounded);
   }
+  dims_f_ = dims_.cast<float>().array();
+  inv_voxel_m_ = 1.0f / voxel_m;
   cells_.resize(static_cast<std::size_t>(dims_.prod()));
   occupied_.reserve(cells_.size());
 }
@@ -34,15 +36,12 @@ void VoxelGrid::clear() {
 }
 
 std::int64_t VoxelGrid::cell_of(const Eigen::Vector3f& p_B) const {
-  if (!crop_B_.contains(p_B)) return -1;  // also rejects NaN: every comparison is false
-  std::int64_t index = 0;
-  for (int a = 2; a >= 0; --a) {
-    // double keeps the floor exact enough that a cell boundary maps one way, consistently
-    const double u = (static_cast<double>(p_B[a]) - crop_B_.min_B[a]) / voxel_m_;
-    const int i = std::clamp(static_cast<int>(std::floor(u)), 0, dims_[a] - 1);
-    index = index * dims_[a] + i;
-  }
-  return index;
+  // voxel coordinates; the half-open test 0 <= u < dims is the crop test too (and rejects NaN,
+  // for which every comparison is false), so inside the box truncation is floor
+  const Eigen::Array3f u = (p_B - crop_B_.min_B).array() * inv_voxel_m_;
+  if (!((u >= 0.0f).all() && (u < dims_f_).all())) return -1;
+  const int ix = static_cast<int>(u.x()), iy = static_cast<int>(u.y()), iz = static_cast<int>(u.z());
+  return (static_cast<std::int64_t>(iz) * dims_.y() + iy) * dims_.x() + ix;
 }
 
 std::size_t VoxelGrid::add(const Eigen::Vector3f& p_B) {
@@ -54,9 +53,7 @@ std::size_t VoxelGrid::add(const Eigen::Vector3f& p_B) {
     occupied_.push_back(static_cast<std::uint32_t>(c));
   }
   ++cell.count;
-  cell.sum[0] += p_B.x();
-  cell.sum[1] += p_B.y();
-  cell.sum[2] += p_B.z();
+  cell.sum += p_B;
   return 1;
 }
 
@@ -77,9 +74,7 @@ std::span<const std::uint32_t> VoxelGrid::occupied() const {
 Eigen::Vector3f VoxelGrid::mean_B(std::uint32_t cell) const {
   const Cell& c = cells_.at(cell);
   if (c.count == 0) throw std::out_of_range("voxel grid: mean of an empty cell");
-  const double n = c.count;
-  return Eigen::Vector3f(static_cast<float>(c.sum[0] / n), static_cast<float>(c.sum[1] / n),
-                         static_cast<float>(c.sum[2] / n));
+  return c.sum / static_cast<float>(c.count);
 }
 
 }  // namespace unipoint

@@ -41,13 +41,17 @@ class VoxelGrid {
 
  private:
   struct Cell {
-    double sum[3] = {0, 0, 0};  // double: means stay exact for thousands of points per cell
+    // float sums: a cell holds at most a few thousand points within 0.1 m, so the mean's
+    // rounding error stays below a micrometre
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
     std::uint32_t count = 0;
   };
 
   BoxB crop_B_;
   float voxel_m_;
   Eigen::Vector3i dims_;
+  Eigen::Array3f dims_f_;  // dims_ as floats, for the inside test in voxel coordinates
+  float inv_voxel_m_;
   std::vector<Cell> cells_;
   mutable std::vector<std::uint32_t> occupied_;  // in first-hit order until sorted
   mutable bool occupied_sorted_ = true;
