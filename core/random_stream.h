@@ -21,10 +21,13 @@ enum class StreamPurpose : std::uint64_t {
   kObservationNoise = 6,
   kLidarNoise = 7,
   kCameraNoise = 8,
-  kPointDegradation = 9,
+  kPointDegradation = 9,  // per-episode draws of the degradation (frame lag, failures)
   kVoxelSampling = 10,
   kPolicySampling = 11,
   kTraining = 12,
+  kPointNoise = 13,
+  kPointDropout = 14,
+  kPointOutliers = 15,
   kGeneric = 99,
 };
 

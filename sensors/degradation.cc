@@ -1,0 +1,123 @@
+#include "sensors/degradation.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace unipoint {
+
+bool DegradationConfig::source_off(PointSource s) const {
+  switch (s) {
+    case PointSource::kLidar: return lidar_off;
+    case PointSource::kCameraFront: return camera_front_off;
+    case PointSource::kCameraRear: return camera_rear_off;
+    default: return false;
+  }
+}
+
+DegradationConfig read_degradation_config(const ConfigNode& node) {
+  DegradationConfig c;
+  MapReader r(node);
+  r.read("noise_sigma_m", &c.noise_sigma_m);
+  r.read("dropout", &c.dropout);
+  r.read("outlier_fraction", &c.outlier_fraction);
+  r.read("max_frame_lag", &c.max_frame_lag);
+  r.read("lidar_off", &c.lidar_off);
+  r.read("camera_front_off", &c.camera_front_off);
+  r.read("camera_rear_off", &c.camera_rear_off);
+  r.read("lidar_blocked_center_deg", &c.lidar_blocked_center_deg);
+  r.read("lidar_blocked_width_deg", &c.lidar_blocked_width_deg);
+  r.finish();
+  const auto fail = [&](const char* key, const char* what) {
+    auto n = node.find(key);
+    (n ? *n : node).fail(what);
+  };
+  if (c.noise_sigma_m < 0) fail("noise_sigma_m", "expected a non-negative distance in metres");
+  if (c.dropout < 0 || c.dropout > 1) fail("dropout", "expected a probability in [0, 1]");
+  if (c.outlier_fraction < 0 || c.outlier_fraction > 1) {
+    fail("outlier_fraction", "expected a fraction in [0, 1]");
+  }
+  if (c.max_frame_lag < 0 || c.max_frame_lag > 4) fail("max_frame_lag", "expected 0..4 frames");
+  if (c.lidar_blocked_width_deg < 0 || c.lidar_blocked_width_deg > 360) {
+    fail("lidar_blocked_width_deg", "expected a width in [0, 360] degrees");
+  }
+  return c;
+}
+
+DegradationStreams DegradationStreams::make(std::uint64_t run_seed, std::uint64_t env,
+                                            std::uint64_t episode) {
+  return {make_stream(run_seed, env, episode, StreamPurpose::kPointNoise),
+          make_stream(run_seed, env, episode, StreamPurpose::kPointDropout),
+          make_stream(run_seed, env, episode, StreamPurpose::kPointOutliers)};
+}
+
+void remove_source(PointSource source, PointCloud* cloud) {
+  std::erase_if(cloud->points, [source](const Point& p) { return p.source == source; });
+}
+
+void remove_azimuth_sector(float center_deg, float width_deg, std::vector<Point>* points_S) {
+  if (width_deg <= 0.0f) return;
+  if (width_deg >= 360.0f) {
+    points_S->clear();
+    return;
+  }
+  const float half = 0.5f * width_deg;
+  std::erase_if(*points_S, [&](const Point& p) {
+    const float az = std::atan2(p.p.y(), p.p.x()) * static_cast<float>(180.0 / M_PI);
+    // signed angular distance to the centre, in (-180, 180]
+    float d = std::fmod(az - center_deg + 540.0f, 360.0f) - 180.0f;
+    return std::abs(d) <= half;
+  });
+}
+
+void apply_dropout(float p, RandomEngine& rng, PointCloud* cloud) {
+  if (p <= 0.0f) return;
+  // one draw per point, in order, whether kept or not: the stream position depends only on count
+  std::erase_if(cloud->points, [&](const Point&) { return bernoulli(rng, p); });
+}
+
+void apply_noise(float sigma_m, RandomEngine& rng, PointCloud* cloud) {
+  if (sigma_m <= 0.0f) return;
+  for (Point& pt : cloud->points) {
+    for (int a = 0; a < 3; ++a) pt.p[a] += static_cast<float>(normal(rng, 0.0, sigma_m));
+  }
+}
+
+void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCloud* cloud_B) {
+  if (fraction <= 0.0f) return;
+  std::array<std::size_t, 4> per_source{};
+  std::array<float, 4> latest_time{};
+  for (const Point& p : cloud_B->points) {
+    const auto s = static_cast<std::size_t>(p.source);
+    ++per_source[s];
+    latest_time[s] = std::max(latest_time[s], p.time_s);
+  }
+  for (std::size_t s = 0; s < per_source.size(); ++s) {
+    const auto n = static_cast<std::size_t>(std::lround(fraction * per_source[s]));
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Vector3f p;
+      for (int a = 0; a < 3; ++a) p[a] = static_cast<float>(uniform(rng, crop_B.min_B[a], crop_B.max_B[a]));
+      cloud_B->points.push_back(Point{p, latest_time[s], static_cast<PointSource>(s)});
+    }
+  }
+}
+
+void degrade_cloud(const DegradationConfig& c, const BoxB& crop_B, DegradationStreams* rng,
+                   PointCloud* cloud_B) {
+  std::erase_if(cloud_B->points, [&](const Point& p) { return c.source_off(p.source); });
+  apply_dropout(c.dropout, rng->dropout, cloud_B);
+  apply_noise(c.noise_sigma_m, rng->noise, cloud_B);
+  add_outliers(c.outlier_fraction, crop_B, rng->outliers, cloud_B);
+}
+
+void FrameLagBuffer::push(std::vector<Point> frame) {
+  frames_.push_back(std::move(frame));
+  while (static_cast<int>(frames_.size()) > max_lag_ + 1) frames_.pop_front();
+}
+
+const std::vector<Point>* FrameLagBuffer::get(int lag) const {
+  if (lag < 0 || lag > max_lag_ || static_cast<int>(frames_.size()) <= lag) return nullptr;
+  return &frames_[frames_.size() - 1 - static_cast<std::size_t>(lag)];
+}
+
+}  // namespace unipoint
