@@ -7,6 +7,8 @@ unipoint_library(unipoint_terrains
     stairs.cc platform.cc gap.cc slope.cc discrete.cc beam.cc stones.cc barrier.cc
     terrain_generator.cc
     bullet_terrain.cc embree_scene.cc
+    curriculum.cc terrain_grid.cc
+    terrain_metadata_json.cc custom_terrain.cc terrain_export.cc
   # Bullet is public: users of BulletTerrain::shape() put it into their own btCollisionWorld
   PUBLIC_DEPS unipoint_core unipoint::bullet Eigen3::Eigen
   PRIVATE_DEPS unipoint::embree assimp::assimp nlohmann_json::nlohmann_json)
