@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
@@ -110,11 +111,12 @@ void complete_custom_metadata(TerrainMesh* mesh, bool has_start, bool has_goal,
   }
   if (!has_goal) m.goal_x = m.bounds.x_max - kDefaultGoalInset_m;
   if (!(m.goal_x > m.start.x)) {
-    throw std::runtime_error(source + ": goal line x = " + std::to_string(m.goal_x) +
-                             " does not lie ahead of the start x = " + std::to_string(m.start.x) +
-                             " (expected a track at least " +
-                             std::to_string(kDefaultStartInset_m + kDefaultGoalInset_m) +
-                             " m long along +x, or explicit start and goal_x)");
+    std::ostringstream s;
+    s << source << ": the goal line (x = " << m.goal_x << " m) does not lie ahead of the start (x = "
+      << m.start.x << " m); expected a track at least "
+      << kDefaultStartInset_m + kDefaultGoalInset_m
+      << " m long along +x, or explicit start and goal_x";
+    throw std::runtime_error(s.str());
   }
   if (!has_time_limit) m.time_limit_s = std::ceil((m.goal_x - m.start.x) / kReferenceSpeed_mps);
   if (!(m.time_limit_s > 0.0)) throw std::runtime_error(source + ": time_limit_s must be positive");
@@ -124,9 +126,10 @@ void complete_custom_metadata(TerrainMesh* mesh, bool has_start, bool has_goal,
   const RayHit hit = scene.intersect(Ray{Eigen::Vector3f(m.start.x, m.start.y, z_top),
                                          Eigen::Vector3f(0, 0, -1), z_top - lo.z() + 1.0f});
   if (hit.status != RayStatus::kHit) {
-    throw std::runtime_error(source + ": no terrain under the start point (x = " +
-                             std::to_string(m.start.x) + ", y = " + std::to_string(m.start.y) +
-                             ")");
+    std::ostringstream s;
+    s << source << ": no terrain under the start point (x = " << m.start.x << " m, y = "
+      << m.start.y << " m); expected the start on the terrain";
+    throw std::runtime_error(s.str());
   }
   m.start.z = z_top - hit.distance;
 }

@@ -1,0 +1,2 @@
+primitives:
+  - box: {min: [0, 0, 0], max: [8, 1, 1], surface: lava}

@@ -1,0 +1,3 @@
+primitives:
+  - box: {min: [0, 0, 0], max: [8, 1, 1]}
+time_limit_s: -5

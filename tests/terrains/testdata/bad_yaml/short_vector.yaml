@@ -1,0 +1,2 @@
+primitives:
+  - box: {min: [0, 0, 0], max: [1, 1]}

@@ -1,0 +1,3 @@
+primitives:
+  - box: {min: [0, 0, 0], max: [1, 1, 1]}
+goal: 3

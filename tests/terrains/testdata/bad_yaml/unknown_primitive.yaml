@@ -1,0 +1,2 @@
+primitives:
+  - sphere: {center: [0, 0, 0], radius: 1}
