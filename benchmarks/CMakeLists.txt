@@ -1,12 +1,22 @@
 # ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
 # commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
+# unipoint_benchmarks: protocols, the evaluation harness, episodes.csv, tables and reports.
+unipoint_library(unipoint_benchmarks
+  SOURCES episode.cc episodes_csv.cc harness.cc paper_reference.cc protocol.cc report.cc
+          result_tables.cc success_stats.cc
+  PUBLIC_DEPS unipoint_core unipoint_sensors unipoint_terrains
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(unipoint_benchmarks PRIVATE
+  UNIPOINT_PROTOCOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocols"
+  UNIPOINT_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+
 # The `unipoint` executable. Its subcommands are the cmd_*.cc files in cli/, compiled straight into
 # the executable so that their static registrars are never dropped by the linker.
 file(GLOB UNIPOINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(unipoint ${UNIPOINT_CLI_SOURCES})
 target_compile_options(unipoint PRIVATE ${UNIPOINT_WARNING_FLAGS})
 target_include_directories(unipoint PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(unipoint PRIVATE unipoint_core unipoint_policies CLI11::CLI11
+target_link_libraries(unipoint PRIVATE unipoint_core unipoint_benchmarks unipoint_policies CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # put the executable at the top of the build folder: build/<preset>/unipoint
 set_target_properties(unipoint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,55 @@
+#pragma once
+// One evaluation episode: what to run (EpisodeKey, EpisodeSpec) and what happened (EpisodeRecord).
+// episodes.csv holds one EpisodeRecord per row; every table is derived from it alone.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace unipoint {
+
+enum class EpisodeOutcome : std::uint8_t {
+  kSuccess,      // crossed the goal line within the time limit without falling
+  kFall,         // the training termination rule fired
+  kTimeout,      // still going at the time limit
+  kPolicyFault,  // the policy returned NaN / a wrong shape / crashed: counted as a failure
+  kSimFault,     // the simulation went non-finite: excluded from success rates, reported apart
+};
+
+const char* to_string(EpisodeOutcome outcome);
+// Throws std::invalid_argument naming the text when it is not an outcome name.
+EpisodeOutcome outcome_from_string(const std::string& text);
+
+// Where an episode sits in a protocol. Equal keys are the same episode in every run.
+struct EpisodeKey {
+  std::string method;     // e.g. "unipoint", "blind", or a user's plug-in name
+  std::string condition;  // "nominal", "point_loss_10", "lidar_off", ...
+  std::string terrain;    // terrain type name
+  int level = 0;          // difficulty level 0..9, or -1 for a setting with exact parameters
+  int seed = 0;           // training seed index of the method's checkpoint
+  int env = 0;            // environment index within the seed
+  int rollout = 0;        // rollout index within the environment
+
+  auto operator<=>(const EpisodeKey&) const = default;
+};
+
+// Everything a runner needs besides the key.
+struct EpisodeSpec {
+  EpisodeKey key;
+  std::size_t plan_index = 0;     // position in the protocol's canonical episode order
+  std::uint64_t episode_seed = 0;  // seeds terrain layout, randomization and noise; independent
+                                   // of the method, so every method meets the same episodes
+  double command_vx_mps = 1.0;    // forward command (negative: walk backward)
+};
+
+struct EpisodeRecord {
+  EpisodeKey key;
+  EpisodeOutcome outcome = EpisodeOutcome::kTimeout;
+  double distance_m = 0.0;                  // progress along the track's direction
+  double duration_s = 0.0;                  // simulated time until the episode ended
+  double mean_velocity_error_mps = 0.0;     // |v_xy - v_cmd| averaged over the episode
+  double illegal_contact_ratio = 0.0;       // fraction of control steps with illegal contact
+  std::string note;                         // fault message, if any (no commas or newlines)
+};
+
+}  // namespace unipoint

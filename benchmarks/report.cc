@@ -1,0 +1,138 @@
+#include "benchmarks/report.h"
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "benchmarks/paper_reference.h"
+#include "benchmarks/result_tables.h"
+#include "benchmarks/success_stats.h"
+#include "core/atomic_file.h"
+#include "core/version.h"
+
+namespace unipoint {
+namespace {
+
+std::string pct(double fraction) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * fraction);
+  return buf;
+}
+
+}  // namespace
+
+std::string machine_description() {
+  std::string model = "unknown CPU";
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(colon + 2);
+      break;
+    }
+  }
+  char host[256] = "unknown";
+  ::gethostname(host, sizeof host - 1);
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " cores, host " + host;
+}
+
+std::string format_report(const std::string& protocol_name, const std::string& description,
+                          const std::vector<EpisodeRecord>& records) {
+  std::ostringstream md;
+  md << "# UniPoint Bench: protocol `" << protocol_name << "`\n\n";
+  if (!description.empty()) md << description << "\n\n";
+  md << "Every number below is derived from `episodes.csv` in this folder (" << records.size()
+     << " episodes). Success = crossing the goal line within the terrain's time limit without a "
+        "fall; falls, timeouts and policy faults are failures; simulation faults are excluded "
+        "and counted apart. Intervals are Wilson 95%. The paper's figures (its Table of "
+        "simulation success, n = 5,000 per cell) stand beside ours for comparison only; our "
+        "policies were trained as their training cards say, which is not the paper's budget.\n\n";
+
+  // success per method and terrain at each method's hardest level, nominal condition
+  std::map<std::string, std::map<std::string, std::pair<std::size_t, std::size_t>>> cells;
+  std::map<std::string, int> hardest;
+  for (const auto& r : records) hardest[r.key.method] = std::max(hardest[r.key.method], r.key.level);
+  for (const auto& r : records) {
+    if (r.key.condition != "nominal" || r.key.level != hardest[r.key.method]) continue;
+    if (r.outcome == EpisodeOutcome::kSimFault) continue;
+    auto& c = cells[r.key.method][r.key.terrain];
+    c.second += 1;
+    if (r.outcome == EpisodeOutcome::kSuccess) c.first += 1;
+  }
+  md << "## Success rate (%) at the hardest level evaluated: ours [95% CI] (paper)\n\n| method |";
+  for (const auto& t : paper_terrain_order()) md << " " << t << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < paper_terrain_order().size(); ++i) md << "---|";
+  md << "\n";
+  const PaperReference& paper = paper_reference();
+  for (const auto& [method, terrains] : cells) {
+    md << "| " << method << " (level " << hardest[method] << ") |";
+    for (const auto& t : paper_terrain_order()) {
+      const auto it = terrains.find(t);
+      const auto ref = paper.success(method, t);
+      if (it == terrains.end()) {
+        md << " — |";
+        continue;
+      }
+      const RateEstimate e = wilson_interval(it->second.first, it->second.second);
+      md << " " << pct(e.rate) << " [" << pct(e.low) << ", " << pct(e.high) << "] n=" << e.n;
+      if (ref) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, " (%.1f)", *ref);
+        md << buf;
+      }
+      md << " |";
+    }
+    md << "\n";
+  }
+  md << "\nPer-level rates: `success_by_level.csv`; degradation: `degradation.csv`; ablation "
+        "metrics: `ablation_metrics.csv`; how this run was made: `manifest.json`.\n";
+  return md.str();
+}
+
+void write_report(const std::filesystem::path& dir, const std::string& protocol_name,
+                  const std::string& description, const std::vector<EpisodeRecord>& records) {
+  write_file_atomic(dir / "report.md", format_report(protocol_name, description, records));
+}
+
+void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
+                    const std::string& fingerprint, int threads, double wall_s,
+                    std::size_t episodes) {
+  const BuildInfo b = build_info();
+  nlohmann::json methods = nlohmann::json::array();
+  for (const auto& m : protocol.methods) methods.push_back({{"name", m.name}, {"policy", m.spec}});
+  std::vector<std::string> conditions;
+  for (const auto& c : protocol.conditions) conditions.push_back(c.name);
+  const std::time_t t = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  nlohmann::json m = {
+      {"protocol", {{"name", protocol.name}, {"file", protocol.source.string()},
+                    {"fingerprint", fingerprint}, {"run_seed", protocol.run_seed},
+                    {"terrains", protocol.terrains}, {"levels", protocol.levels},
+                    {"conditions", conditions}, {"training_seeds", protocol.training_seeds},
+                    {"envs", protocol.envs}, {"rollouts", protocol.rollouts},
+                    {"command_vx_mps", protocol.command_vx_mps}}},
+      {"methods", methods},
+      {"episodes", episodes},
+      {"threads", threads},
+      {"wall_time_s", wall_s},
+      {"finished_utc", when},
+      {"machine", machine_description()},
+      {"build", {{"version", b.version}, {"git_commit", b.git_commit},
+                 {"build_type", b.build_type}, {"compiler", b.compiler},
+                 {"bullet", b.bullet_version + " (" + b.bullet_precision + ")"},
+                 {"embree", b.embree_version}}},
+  };
+  write_file_atomic(dir / "manifest.json", m.dump(2) + "\n");
+}
+
+}  // namespace unipoint

@@ -1,0 +1,27 @@
+#pragma once
+// report.md (the tables side by side with the paper's, for people) and manifest.json (what
+// produced a run: protocol, seeds, versions, machine, wall time), both written atomically.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "benchmarks/episode.h"
+#include "benchmarks/protocol.h"
+
+namespace unipoint {
+
+// Markdown text of the report.
+std::string format_report(const std::string& protocol_name, const std::string& description,
+                          const std::vector<EpisodeRecord>& records);
+void write_report(const std::filesystem::path& dir, const std::string& protocol_name,
+                  const std::string& description, const std::vector<EpisodeRecord>& records);
+
+void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
+                    const std::string& fingerprint, int threads, double wall_s,
+                    std::size_t episodes);
+
+// "model name" of the first CPU, core count and host name, for manifests and training cards.
+std::string machine_description();
+
+}  // namespace unipoint

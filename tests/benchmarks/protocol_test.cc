@@ -1,0 +1,96 @@
+#include "benchmarks/protocol.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace unipoint {
+namespace {
+
+using ::testing::HasSubstr;
+
+Protocol small(const std::string& extra = "") {
+  return read_protocol(ConfigNode::parse("name: t\nmethods: [a, b]\nterrains: [stairs, gap]\n"
+                                         "levels: [0, 9]\ntraining_seeds: 2\nenvs: 3\nrollouts: 2\n" +
+                                             extra,
+                                         "t.yaml"));
+}
+
+std::string error_of(const std::string& yaml) {
+  try {
+    read_protocol(ConfigNode::parse(yaml, "p.yaml"));
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Protocol, PlanCountsAndCanonicalOrder) {
+  const Protocol p = small();
+  const auto plan = plan_episodes(p);
+  ASSERT_EQ(plan.size(), 2u * 2 * 2 * 2 * 3 * 2);
+  EXPECT_EQ(plan.front().key, (EpisodeKey{"a", "nominal", "stairs", 0, 0, 0, 0}));
+  EXPECT_EQ(plan[1].key, (EpisodeKey{"a", "nominal", "stairs", 0, 0, 0, 1}));
+  EXPECT_EQ(plan.back().key, (EpisodeKey{"b", "nominal", "gap", 9, 1, 2, 1}));
+  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(plan[i].plan_index, i);
+}
+
+TEST(Protocol, EpisodeSeedsPairMethodsAndDifferOtherwise) {
+  const auto plan = plan_episodes(small());
+  const std::size_t half = plan.size() / 2;
+  std::set<std::uint64_t> seeds;
+  for (std::size_t i = 0; i < half; ++i) {
+    EXPECT_EQ(plan[i].episode_seed, plan[i + half].episode_seed) << "methods must share episodes";
+    seeds.insert(plan[i].episode_seed);
+  }
+  EXPECT_EQ(seeds.size(), half) << "distinct episodes must get distinct seeds";
+  // the run seed changes every episode
+  const auto other = plan_episodes(small("run_seed: 1\n"));
+  EXPECT_NE(other[0].episode_seed, plan[0].episode_seed);
+}
+
+TEST(Protocol, ShardsPartitionThePlan) {
+  const auto plan = plan_episodes(small());
+  std::set<std::size_t> seen;
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& s : shard_of(plan, i, 3)) EXPECT_TRUE(seen.insert(s.plan_index).second);
+  }
+  EXPECT_EQ(seen.size(), plan.size());
+  EXPECT_EQ(parse_shard("2/5"), std::make_pair(2, 5));
+  EXPECT_THROW(parse_shard("5/5"), std::invalid_argument);
+  EXPECT_THROW(parse_shard("1-4"), std::invalid_argument);
+}
+
+TEST(Protocol, BadInputIsNamedBeforeAnythingRuns) {
+  EXPECT_THAT(error_of("name: x\nterrains: [stairs, lava]\n"), HasSubstr("key 'terrains[1]'"));
+  EXPECT_THAT(error_of("name: x\nterrains: [lava]\n"), HasSubstr("lava"));
+  EXPECT_THAT(error_of("name: x\nterrains: all\nlevels: [10]\n"),
+              HasSubstr("key 'levels[0]': expected a level in 0..9"));
+  EXPECT_THAT(error_of("name: x\nterrains: all\nenvz: 3\n"), HasSubstr("key 'envz': unknown key"));
+  EXPECT_THAT(error_of("name: x\nterrains: all\nenvs: 0\n"), HasSubstr("key 'envs'"));
+  EXPECT_THAT(error_of("name: x\nterrains: all\nconditions: [{name: a, degradation: {dropout: 2}}]\n"),
+              HasSubstr("key 'conditions[0].degradation.dropout'"));
+  EXPECT_THAT(error_of("name: x\n"), HasSubstr("'terrains' is missing"));
+}
+
+TEST(Protocol, ShippedProtocolsLoad) {
+  for (const char* name : {"quick", "paper", "levels", "degradation", "ablation"}) {
+    const Protocol p = load_protocol(name);
+    EXPECT_EQ(p.name, name);
+    EXPECT_FALSE(p.methods.empty());
+  }
+  const Protocol paper = load_protocol("paper");
+  EXPECT_EQ(paper.episodes_per_method() / paper.terrains.size(), 5000u);  // the paper's n per cell
+  EXPECT_THAT([] {
+    try {
+      load_protocol("nonexistent_protocol");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }(), HasSubstr("shipped: "));
+}
+
+}  // namespace
+}  // namespace unipoint

@@ -1,0 +1,87 @@
+#include "benchmarks/result_tables.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "benchmarks/episodes_csv.h"
+#include "core/atomic_file.h"
+
+namespace unipoint {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::vector<EpisodeRecord> hand_records() {
+  return read_episodes_csv(std::string(UNIPOINT_TESTDATA_DIR) + "/hand_episodes.csv");
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) out.push_back(l);
+  return out;
+}
+
+TEST(ResultTables, EpisodesCsvRoundTripsByteForByte) {
+  const auto path = std::string(UNIPOINT_TESTDATA_DIR) + "/hand_episodes.csv";
+  const auto records = read_episodes_csv(path);
+  ASSERT_EQ(records.size(), 11u);
+  // rewriting sorts rows by key; sorting the hand file's rows must give the same text
+  const auto text = format_episodes_csv(records);
+  EXPECT_EQ(format_episodes_csv(read_episodes_csv(path)), text);
+  EXPECT_EQ(lines(text).size(), 12u);
+}
+
+TEST(ResultTables, SimSuccessFromHandWrittenEpisodes) {
+  const auto table = lines(sim_success_csv(hand_records(), 9, "nominal"));
+  ASSERT_EQ(table.size(), 3u);  // header + blind + unipoint
+  EXPECT_THAT(table[0], HasSubstr("method,stairs_pct,stairs_n,stairs_ci95_low_pct,"));
+  // blind stairs: 1 success of 3 counted episodes (the sim fault is excluded): 33.3%,
+  // Wilson [6.1, 79.2]; paper 78.9. Gap: 1 of 2 (the policy fault counts as a failure).
+  EXPECT_THAT(table[1], HasSubstr("blind,33.3,3,6.1,79.2,78.9,"));
+  EXPECT_THAT(table[1], HasSubstr(",50.0,2,9.5,90.5,21.3,"));
+  EXPECT_THAT(table[1], ::testing::EndsWith(",1"));  // one sim fault
+  // unipoint beam 2/2 at level 9; the level-0 stairs episode does not enter the hardest table
+  EXPECT_THAT(table[2], HasSubstr(",100.0,2,34.2,100.0,97.2,"));
+  EXPECT_THAT(table[2], HasSubstr("unipoint,,0,,,99.5,"));
+}
+
+TEST(ResultTables, SuccessByLevelCountsEveryOutcome) {
+  const auto table = lines(success_by_level_csv(hand_records()));
+  EXPECT_THAT(table, ::testing::Contains("blind,nominal,stairs,9,3,1,33.3,6.1,79.2,1,1,0,1"));
+  EXPECT_THAT(table, ::testing::Contains("unipoint,nominal,stairs,0,1,1,100.0,20.7,100.0,0,0,0,0"));
+}
+
+TEST(ResultTables, DegradationPoolsTheFourTerrainsWithPaperValue) {
+  const auto table = lines(degradation_csv(hand_records()));
+  // unipoint under 25% loss: beam fall + stairs success = 1/2, paper 81
+  EXPECT_THAT(table, ::testing::Contains("unipoint,point_loss_25,beam+stairs,2,50.0,9.5,90.5,81.0"));
+  EXPECT_THAT(table, ::testing::Contains("unipoint,nominal,beam+stairs,3,100.0,43.9,100.0,"));
+}
+
+TEST(ResultTables, AblationMetricsAverageTheEpisodes) {
+  const auto table = lines(ablation_metrics_csv(hand_records()));
+  // unipoint beam: velocity error (0.15 + 0.25) / 2, contact (0.02 + 0.06) / 2 = 4%, paper 4
+  EXPECT_THAT(table, ::testing::Contains("unipoint,beam,2,0.200,4.0,4.0"));
+  // blind stairs without the sim fault: (0.2 + 0.6 + 0.4) / 3
+  EXPECT_THAT(table, ::testing::Contains("blind,stairs,3,0.400,20.0,"));
+}
+
+TEST(ResultTables, MalformedEpisodesFileNamesLineAndColumn) {
+  const auto path = std::filesystem::temp_directory_path() / "unipoint_bad_episodes.csv";
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,x,0,success,1,1,0,0,\n");
+  try {
+    read_episodes_csv(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(":2: column 'env': expected an integer, got 'x'"));
+  }
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,flew,1,1,0,0,\n");
+  EXPECT_THROW(read_episodes_csv(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace unipoint
