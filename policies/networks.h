@@ -1,0 +1,177 @@
+#pragma once
+// policies-private: the networks as libtorch modules. Includes torch headers, so only
+// policies/*.cc may include this file (never a header that engine/, sensors/ or benchmarks/ see).
+//
+// Every matrix product goes through linear()/matmul_counted()/conv2d() below, which add their
+// multiply-accumulates to the thread's MacCounter when one is active: FLOPs are counted from the
+// shapes the module graph actually executes, never typed in by hand.
+
+#include <torch/torch.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/observation.h"
+#include "policies/network_kind.h"
+
+namespace unipoint::nets {
+
+// ---- counting ---------------------------------------------------------------------------------
+
+struct MacCounter {
+  double total = 0;
+  std::map<std::string, double> by_block;
+  std::string block = "other";
+};
+
+// The counter of this thread (nullptr: not counting).
+MacCounter*& active_mac_counter();
+
+// Attributes the MACs inside its scope to `name` (a top-level block of the actor).
+class MacBlock {
+ public:
+  explicit MacBlock(const char* name);
+  ~MacBlock();
+  MacBlock(const MacBlock&) = delete;
+  MacBlock& operator=(const MacBlock&) = delete;
+
+ private:
+  std::string previous_;
+};
+
+torch::Tensor linear(torch::nn::Linear& layer, const torch::Tensor& x);
+torch::Tensor matmul_counted(const torch::Tensor& a, const torch::Tensor& b);
+torch::Tensor conv2d(torch::nn::Conv2d& layer, const torch::Tensor& x);
+void add_macs(double macs);
+
+// ---- observation as tensors -------------------------------------------------------------------
+
+// Views (no copy) of the fields in `fields`; throws naming the field if a shape is off.
+struct TorchObs {
+  std::int64_t batch = 0;
+  torch::Tensor proprio_history, command, tokens, token_mask, height_map, depth, privileged;
+};
+TorchObs to_torch(const Observation& obs, ObsFieldMask fields, int num_tokens);
+
+// ---- building blocks --------------------------------------------------------------------------
+
+// Linear layers with ELU between them (and after the last when activate_last).
+class MlpImpl : public torch::nn::Module {
+ public:
+  MlpImpl(std::int64_t in, std::vector<std::int64_t> widths, bool activate_last);
+  torch::Tensor forward(torch::Tensor x);
+
+ private:
+  std::vector<torch::nn::Linear> layers_;
+  bool activate_last_;
+};
+TORCH_MODULE(Mlp);
+
+// One self-attention layer over point features: x <- LayerNorm(x + Attention(x)), where the
+// attention is either Katharopoulos linear attention with feature map elu+1, or standard softmax
+// attention. Masked tokens are neither keys nor values.
+class SelfAttentionImpl : public torch::nn::Module {
+ public:
+  SelfAttentionImpl(std::int64_t dim, std::int64_t heads, bool softmax);
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& mask);
+
+  torch::nn::Linear qkv{nullptr};
+  torch::nn::LayerNorm norm{nullptr};
+
+ private:
+  std::int64_t dim_, heads_;
+  bool softmax_;
+};
+TORCH_MODULE(SelfAttention);
+
+// Linear attention kernel alone, O(N d^2): phi(Q) (phi(K)^T V) / (phi(Q) . sum phi(K)).
+// q, k, v: [B, h, N, d]; mask [B, N] (1 valid).
+torch::Tensor linear_attention(const torch::Tensor& q, const torch::Tensor& k,
+                               const torch::Tensor& v, const torch::Tensor& mask);
+// Standard attention softmax(Q K^T / sqrt(d)) V over valid keys.
+torch::Tensor softmax_attention(const torch::Tensor& q, const torch::Tensor& k,
+                                const torch::Tensor& v, const torch::Tensor& mask);
+
+// tokens [B, N, 4] -> point features [B, N, 32]: embedding then two self-attention layers.
+class PointEncoderImpl : public torch::nn::Module {
+ public:
+  explicit PointEncoderImpl(bool softmax);
+  torch::Tensor forward(const torch::Tensor& tokens, const torch::Tensor& mask);
+
+ private:
+  torch::nn::Linear embed_{nullptr};
+  SelfAttention layer1_{nullptr}, layer2_{nullptr};
+};
+TORCH_MODULE(PointEncoder);
+
+// Proprio-queried cross-attention: 16 softmax heads of dimension 32; queries from s_t, keys
+// W_k,h p_n from the point features, values the point features themselves; heads concatenated
+// and projected. q . (W_k p) is evaluated as (W_k^T q) . p: the same scores at a fraction of
+// the multiply-accumulates, and the key bias would cancel in the softmax, so there is none.
+class CrossAttentionImpl : public torch::nn::Module {
+ public:
+  CrossAttentionImpl(std::int64_t state_dim, std::int64_t point_dim, std::int64_t heads);
+  torch::Tensor forward(const torch::Tensor& s, const torch::Tensor& points,
+                        const torch::Tensor& mask);
+
+  torch::nn::Linear query{nullptr}, out{nullptr};
+  torch::Tensor key_weight;  // [heads, head_dim (query side), point_dim]
+
+ private:
+  std::int64_t heads_, point_dim_;
+};
+TORCH_MODULE(CrossAttention);
+
+// DPL-style depth encoder for one 64 x 88 image: three 5x5/3x3 convolutions with 2x2 max pooling,
+// then a linear layer to 256.
+class DepthEncoderImpl : public torch::nn::Module {
+ public:
+  DepthEncoderImpl();
+  torch::Tensor forward(const torch::Tensor& image);  // [B, 1, 64, 88] -> [B, 256]
+
+ private:
+  torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr}, conv3_{nullptr};
+  torch::nn::Linear fc_{nullptr};
+};
+TORCH_MODULE(DepthEncoder);
+
+// ---- the actor-critic -------------------------------------------------------------------------
+
+struct ActorOutput {
+  torch::Tensor mean;     // [B, 23]
+  torch::Tensor log_std;  // [B, 23], clipped to [-6, 2]
+};
+
+class ActorCriticImpl : public torch::nn::Module {
+ public:
+  explicit ActorCriticImpl(const NetworkConfig& config);
+  ActorOutput actor(const TorchObs& obs);
+  torch::Tensor critic(const TorchObs& obs);  // [B, 1]
+  const NetworkConfig& config() const { return config_; }
+  ObsFieldMask actor_fields() const;
+  int num_tokens() const;
+
+ private:
+  NetworkConfig config_;
+  Mlp proprio_{nullptr};
+  PointEncoder points_{nullptr};
+  CrossAttention cross_{nullptr};
+  torch::nn::Linear concat_reduce_{nullptr};
+  Mlp concat_mlp_{nullptr};
+  Mlp height_{nullptr};
+  DepthEncoder depth_front_{nullptr}, depth_rear_{nullptr};
+  Mlp trunk_{nullptr};
+  torch::nn::Linear mean_head_{nullptr}, log_std_head_{nullptr};
+  torch::Tensor log_std_;
+  Mlp critic_{nullptr};
+};
+TORCH_MODULE(ActorCritic);
+
+// Builds a network with weights drawn from `seed` (torch's generator, seeded).
+ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed);
+
+// Counts parameters (by top-level block) and batch-1 multiply-accumulates of the actor.
+NetworkStats count_network(ActorCritic& net);
+
+}  // namespace unipoint::nets
