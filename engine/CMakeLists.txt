@@ -3,5 +3,5 @@
 # unipoint_engine: see DESIGN.md. Started with the observation spec (engine/observation.h), which
 # policies/ reads; the environment, stepping and rendering sources join it with their issue.
 unipoint_library(unipoint_engine
-  SOURCES observation.cc
+  SOURCES action_delay.cc observation.cc rewards.cc terrain_plane.cc termination.cc
   PUBLIC_DEPS unipoint_core Eigen3::Eigen)

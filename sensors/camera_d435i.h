@@ -24,7 +24,7 @@
 namespace unipoint {
 
 struct D435iConfig {
-  int width_px = 96;     // training default; 848 x 480 is the real depth stream
+  int width_px = 88;     // the observation spec's 88 x 64 (docs/observation.md); 848 x 480 native
   int height_px = 64;
   double hfov_deg = 87.0;
   double vfov_deg = 58.0;

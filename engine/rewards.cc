@@ -1,0 +1,118 @@
+#include "engine/rewards.h"
+
+#include <cmath>
+
+namespace unipoint {
+namespace {
+
+constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
+    "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
+    "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
+    "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact"};
+
+double positive(double x) { return x > 0.0 ? x : 0.0; }
+
+}  // namespace
+
+std::string_view reward_term_name(RewardTerm term) { return kNames[static_cast<int>(term)]; }
+
+RewardParams read_reward_params(const ConfigNode& node) {
+  RewardParams p;
+  MapReader r(node);
+  if (auto w = r.child("weights")) {
+    MapReader wr(*w);
+    for (int i = 0; i < kNumRewardTerms; ++i) wr.read(kNames[static_cast<std::size_t>(i)], &p.weight[static_cast<std::size_t>(i)]);
+    wr.finish();
+  }
+  r.read("sigma_v_mps", &p.sigma_v_mps);
+  r.read("sigma_w_radps", &p.sigma_w_radps);
+  r.read("sigma_g", &p.sigma_g);
+  r.read("sigma_h_m", &p.sigma_h_m);
+  r.read("base_height_target_m", &p.base_height_target_m);
+  r.read("effort_coef", &p.effort_coef);
+  r.read("joint_velocity_coef", &p.joint_velocity_coef);
+  r.read("sole_band_low_m", &p.sole_band_low_m);
+  r.read("sole_band_high_m", &p.sole_band_high_m);
+  r.read("sole_doubling", &p.sole_doubling);
+  r.read("impact_threshold_mps2", &p.impact_threshold_mps2);
+  r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
+  r.read("foot_sole_scan", &p.foot_sole_scan);
+  r.finish();
+  for (double s : {p.sigma_v_mps, p.sigma_w_radps, p.sigma_g, p.sigma_h_m}) {
+    if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
+  }
+  if (!(p.sole_band_low_m < p.sole_band_high_m)) {
+    node.fail("expected sole_band_low_m < sole_band_high_m");
+  }
+  return p;
+}
+
+double sole_violation_fraction(const std::vector<double>& d, double low, double high) {
+  if (d.empty()) return 0.0;
+  int bad = 0;
+  for (double x : d) bad += !(x >= low && x <= high);  // NaN (no hit) fails both comparisons
+  return static_cast<double>(bad) / static_cast<double>(d.size());
+}
+
+RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
+  RewardBreakdown out;
+  auto& t = out.term;
+  const auto set = [&](RewardTerm k, double v) { t[static_cast<std::size_t>(k)] = v; };
+
+  // tracking, against the (slope-aligned) command velocity
+  const Eigen::Vector3d e = in.base_velocity_W - in.command_velocity_W;
+  const double sv2 = p.sigma_v_mps * p.sigma_v_mps;
+  set(RewardTerm::kLinVelXY, std::exp(-e.head<2>().squaredNorm() / sv2));
+  set(RewardTerm::kLinVelZ, std::exp(-e.z() * e.z() / sv2));
+  const double ew = in.base_yaw_rate_radps - in.command_yaw_rate_radps;
+  set(RewardTerm::kYawRate, std::exp(-ew * ew / (p.sigma_w_radps * p.sigma_w_radps)));
+
+  // foot-sole support integrity on stance feet; the paper's form carries the minus sign
+  double sole = 0.0;
+  if (p.foot_sole_scan) {
+    for (const auto& f : in.feet) {
+      if (f.stance) sole += sole_violation_fraction(f.sole_deviation_m, p.sole_band_low_m, p.sole_band_high_m);
+    }
+    if (in.sole_doubled) sole *= p.sole_doubling;
+  }
+  set(RewardTerm::kFootSoleScan, -sole);
+
+  // posture and height
+  const Eigen::Vector3d g_err = in.gravity_B - Eigen::Vector3d(0, 0, -1);
+  set(RewardTerm::kBaseOrientation, 1.0 - std::exp(-g_err.squaredNorm() / (p.sigma_g * p.sigma_g)));
+  const double low = positive(p.base_height_target_m - in.base_height_m);
+  set(RewardTerm::kBaseHeight, 1.0 - std::exp(-low * low / (p.sigma_h_m * p.sigma_h_m)));
+
+  // actuators
+  set(RewardTerm::kActuatorEffort, -p.effort_coef * in.torque_normalized.squaredNorm());
+  set(RewardTerm::kJointVelocity, -p.joint_velocity_coef * in.velocity_normalized.squaredNorm());
+  if (in.action.size() > 0 && in.prev_action.size() == in.action.size()) {
+    set(RewardTerm::kActionRate, (in.action - in.prev_action).squaredNorm());
+    if (in.prev_prev_action.size() == in.action.size()) {
+      set(RewardTerm::kActionSmooth,
+          (in.action - 2.0 * in.prev_action + in.prev_prev_action).squaredNorm());
+    }
+  }
+  set(RewardTerm::kLimitViolations, in.limit_violations);
+
+  // stance feet
+  const double v_co = std::max(in.command_speed_mps, 1.0);
+  double slip = 0.0, impact = 0.0;
+  for (const auto& f : in.feet) {
+    if (!f.stance) continue;
+    slip += f.velocity_W.squaredNorm() / (v_co * v_co);
+    impact += positive(f.acceleration_mps2 - p.impact_threshold_mps2);
+  }
+  set(RewardTerm::kFootSlip, slip);
+  set(RewardTerm::kFootImpact, impact);
+  set(RewardTerm::kIllegalContact, in.illegal_contact_bodies);
+
+  for (int i = 0; i < kNumRewardTerms; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    out.weighted[k] = p.weight[k] * t[k];
+    out.total += out.weighted[k];
+  }
+  return out;
+}
+
+}  // namespace unipoint

@@ -1,0 +1,94 @@
+#pragma once
+// The reward terms of the paper's table (benchmarks/reference/paper_rewards.csv), each computed
+// on its own from a RewardInputs snapshot so that every term can be logged and tested by hand.
+// total = sum_i weight_i * term_i; the actuator-effort and joint-velocity rows carry their
+// coefficient inside the term (weight 1), as in the paper.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "core/config_yaml.h"
+
+namespace unipoint {
+
+enum class RewardTerm : int {
+  kLinVelXY = 0,
+  kLinVelZ,
+  kYawRate,
+  kFootSoleScan,
+  kBaseOrientation,
+  kBaseHeight,
+  kActuatorEffort,
+  kJointVelocity,
+  kActionRate,
+  kActionSmooth,
+  kLimitViolations,
+  kFootSlip,
+  kFootImpact,
+  kIllegalContact,
+};
+inline constexpr int kNumRewardTerms = 14;
+// The paper's names ("lin_vel_xy", ..., "illegal_contact"), the CSV column names of every log.
+std::string_view reward_term_name(RewardTerm term);
+
+// Every default is the paper's value.
+struct RewardParams {
+  std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0,
+                                                1.0, -0.04, -0.02, -0.2, -0.2, -0.05, -0.5};
+  double sigma_v_mps = 0.63;
+  double sigma_w_radps = 0.63;
+  double sigma_g = 1.0;
+  double sigma_h_m = 0.45;
+  double base_height_target_m = 0.885;
+  double effort_coef = 0.055;          // on torque / torque limit, squared
+  double joint_velocity_coef = 0.1;    // on velocity / velocity limit, squared
+  double sole_band_low_m = -0.11;      // sole-scan deviation below this overhangs
+  double sole_band_high_m = 0.02;      // above this penetrates a protrusion
+  double sole_doubling = 2.0;          // factor on gaps and stepping stones
+  double impact_threshold_mps2 = 60.0;
+  bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
+  bool foot_sole_scan = true;          // off: the ablation without the sole term
+};
+
+// Reads {weights: {lin_vel_xy: ..}, sigma_v_mps, ..., slope_aligned_velocity, foot_sole_scan}.
+RewardParams read_reward_params(const ConfigNode& node);
+
+struct FootRewardInputs {
+  bool stance = false;               // in contact with the terrain this step
+  Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();  // m/s
+  double acceleration_mps2 = 0.0;    // |a| of the foot
+  std::vector<double> sole_deviation_m;  // per sole ray: terrain minus sole plane; NaN = no hit
+};
+
+struct RewardInputs {
+  Eigen::Vector3d base_velocity_W = Eigen::Vector3d::Zero();
+  double base_yaw_rate_radps = 0.0;  // world z angular velocity
+  Eigen::Vector3d command_velocity_W = Eigen::Vector3d::Zero();  // v* (slope-aligned or not)
+  double command_speed_mps = 0.0;    // |(v_x, v_y) command|, for v_co
+  double command_yaw_rate_radps = 0.0;
+  Eigen::Vector3d gravity_B = Eigen::Vector3d(0, 0, -1);  // projected gravity (unit)
+  double base_height_m = 0.885;      // above the terrain plane under the base
+  Eigen::VectorXd torque_normalized;     // tau / tau_limit         (driven joints)
+  Eigen::VectorXd velocity_normalized;   // qd / qd_limit
+  Eigen::VectorXd action, prev_action, prev_prev_action;
+  int limit_violations = 0;          // joints beyond a position, velocity or torque limit
+  std::vector<FootRewardInputs> feet;
+  int illegal_contact_bodies = 0;    // bodies of the illegal set touching anything
+  bool sole_doubled = false;         // on gaps and stepping stones
+};
+
+struct RewardBreakdown {
+  std::array<double, kNumRewardTerms> term{};      // unweighted values
+  std::array<double, kNumRewardTerms> weighted{};  // weight * term
+  double total = 0.0;
+};
+
+RewardBreakdown compute_rewards(const RewardParams& params, const RewardInputs& in);
+
+// The fraction of a sole's rays outside [low, high] (a missed ray counts as a violation).
+double sole_violation_fraction(const std::vector<double>& deviation_m, double low_m, double high_m);
+
+}  // namespace unipoint

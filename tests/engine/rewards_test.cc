@@ -1,0 +1,128 @@
+#include "engine/rewards.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace unipoint {
+namespace {
+
+double term(const RewardBreakdown& b, RewardTerm t) { return b.term[static_cast<int>(t)]; }
+
+RewardInputs standing() {
+  RewardInputs in;
+  in.torque_normalized = Eigen::VectorXd::Zero(23);
+  in.velocity_normalized = Eigen::VectorXd::Zero(23);
+  in.action = in.prev_action = in.prev_prev_action = Eigen::VectorXd::Zero(23);
+  return in;
+}
+
+TEST(Rewards, PerfectTrackingAtRest) {
+  const RewardParams p;
+  const auto b = compute_rewards(p, standing());
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kLinVelXY), 1.0);
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kLinVelZ), 1.0);
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kYawRate), 1.0);
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kBaseOrientation), 0.0);
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kBaseHeight), 0.0);
+  EXPECT_DOUBLE_EQ(b.total, 0.6 + 0.3 + 0.5);
+}
+
+TEST(Rewards, TrackingKernelsByHand) {
+  RewardInputs in = standing();
+  in.command_velocity_W = Eigen::Vector3d(1.0, 0.0, 0.0);
+  in.base_velocity_W = Eigen::Vector3d(0.5, 0.2, 0.1);
+  in.base_yaw_rate_radps = 0.3;
+  const auto b = compute_rewards(RewardParams{}, in);
+  const double s2 = 0.63 * 0.63;
+  EXPECT_NEAR(term(b, RewardTerm::kLinVelXY), std::exp(-(0.25 + 0.04) / s2), 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kLinVelZ), std::exp(-0.01 / s2), 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kYawRate), std::exp(-0.09 / s2), 1e-12);
+  EXPECT_NEAR(b.weighted[0], 0.6 * std::exp(-(0.25 + 0.04) / s2), 1e-12);
+}
+
+TEST(Rewards, PostureHeightAndActuatorTermsByHand) {
+  RewardInputs in = standing();
+  in.gravity_B = Eigen::Vector3d(std::sin(0.3), 0.0, -std::cos(0.3));  // tilted 0.3 rad
+  in.base_height_m = 0.585;                                          // 0.3 m below target
+  in.torque_normalized = Eigen::VectorXd::Constant(23, 0.5);
+  in.velocity_normalized = Eigen::VectorXd::Constant(23, 0.2);
+  in.action(0) = 1.0;
+  in.prev_action(0) = 0.5;
+  in.prev_prev_action(0) = 0.5;
+  in.limit_violations = 2;
+  const auto b = compute_rewards(RewardParams{}, in);
+  const double g2 = std::pow(std::sin(0.3), 2) + std::pow(1.0 - std::cos(0.3), 2);
+  EXPECT_NEAR(term(b, RewardTerm::kBaseOrientation), 1.0 - std::exp(-g2), 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kBaseHeight), 1.0 - std::exp(-0.09 / (0.45 * 0.45)), 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kActuatorEffort), -0.055 * 23 * 0.25, 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kJointVelocity), -0.1 * 23 * 0.04, 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kActionRate), 0.25, 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kActionSmooth), 0.25, 1e-12);  // 1 - 2*0.5 + 0.5
+  EXPECT_NEAR(b.weighted[static_cast<int>(RewardTerm::kLimitViolations)], -0.4, 1e-12);
+  // above the target height costs nothing
+  in.base_height_m = 1.0;
+  EXPECT_EQ(term(compute_rewards(RewardParams{}, in), RewardTerm::kBaseHeight), 0.0);
+}
+
+TEST(Rewards, FootTermsOnlyOnStanceFeet) {
+  RewardInputs in = standing();
+  FootRewardInputs stance, swing;
+  stance.stance = true;
+  stance.velocity_W = Eigen::Vector3d(0.3, 0.4, 0.0);  // |v|^2 = 0.25
+  stance.acceleration_mps2 = 80.0;
+  swing.velocity_W = Eigen::Vector3d(3, 0, 0);
+  swing.acceleration_mps2 = 500.0;
+  in.feet = {stance, swing};
+  in.command_speed_mps = 0.5;  // v_co = max(0.5, 1) = 1
+  auto b = compute_rewards(RewardParams{}, in);
+  EXPECT_NEAR(term(b, RewardTerm::kFootSlip), 0.25, 1e-12);
+  EXPECT_NEAR(term(b, RewardTerm::kFootImpact), 20.0, 1e-12);
+  in.command_speed_mps = 2.0;  // v_co = 2
+  b = compute_rewards(RewardParams{}, in);
+  EXPECT_NEAR(term(b, RewardTerm::kFootSlip), 0.25 / 4.0, 1e-12);
+}
+
+TEST(Rewards, FootSoleScanHalfOverAGapEdge) {
+  // 7 x 3 sole rays; the front 3 rows (9 rays) are over a gap (terrain 1 m below the sole),
+  // the other 12 on flat ground
+  std::vector<double> d(21, 0.0);
+  for (int i = 0; i < 9; ++i) d[i] = -1.0;
+  EXPECT_NEAR(sole_violation_fraction(d, -0.11, 0.02), 9.0 / 21.0, 1e-12);
+  d[20] = std::nan("");  // a missed ray is unsupported
+  d[19] = 0.05;          // a protrusion
+  EXPECT_NEAR(sole_violation_fraction(d, -0.11, 0.02), 11.0 / 21.0, 1e-12);
+
+  RewardInputs in = standing();
+  FootRewardInputs f;
+  f.stance = true;
+  f.sole_deviation_m = d;
+  FootRewardInputs lifted = f;
+  lifted.stance = false;  // stance-gated
+  in.feet = {f, lifted};
+  auto b = compute_rewards(RewardParams{}, in);
+  EXPECT_NEAR(b.weighted[static_cast<int>(RewardTerm::kFootSoleScan)], -0.5 * 11.0 / 21.0, 1e-12);
+  in.sole_doubled = true;  // gaps and stepping stones
+  b = compute_rewards(RewardParams{}, in);
+  EXPECT_NEAR(b.weighted[static_cast<int>(RewardTerm::kFootSoleScan)], -1.0 * 11.0 / 21.0, 1e-12);
+  RewardParams ablated;
+  ablated.foot_sole_scan = false;
+  EXPECT_EQ(compute_rewards(ablated, in).term[static_cast<int>(RewardTerm::kFootSoleScan)], 0.0);
+}
+
+TEST(Rewards, IllegalContactAndNamesAndConfig) {
+  RewardInputs in = standing();
+  in.illegal_contact_bodies = 3;
+  EXPECT_NEAR(compute_rewards(RewardParams{}, in).weighted[13], -1.5, 1e-12);
+  EXPECT_EQ(reward_term_name(RewardTerm::kLinVelXY), "lin_vel_xy");
+  EXPECT_EQ(reward_term_name(RewardTerm::kIllegalContact), "illegal_contact");
+  const auto p = read_reward_params(
+      ConfigNode::parse("weights: {action_rate: -0.1}\nslope_aligned_velocity: false\n", "r.yaml"));
+  EXPECT_EQ(p.weight[static_cast<int>(RewardTerm::kActionRate)], -0.1);
+  EXPECT_FALSE(p.slope_aligned_velocity);
+  EXPECT_THROW(read_reward_params(ConfigNode::parse("weights: {lin_vel: 1}\n", "r.yaml")),
+               ConfigError);
+}
+
+}  // namespace
+}  // namespace unipoint
