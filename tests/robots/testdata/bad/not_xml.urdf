@@ -1,0 +1,2 @@
+this is a robot description, honest
+link: base
