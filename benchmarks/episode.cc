@@ -4,20 +4,20 @@
 
 namespace unipoint {
 
-const char* to_string(EpisodeOutcome outcome) {
+const char* to_string(EpisodeEnd outcome) {
   switch (outcome) {
-    case EpisodeOutcome::kSuccess: return "success";
-    case EpisodeOutcome::kFall: return "fall";
-    case EpisodeOutcome::kTimeout: return "timeout";
-    case EpisodeOutcome::kPolicyFault: return "policy_fault";
-    case EpisodeOutcome::kSimFault: return "sim_fault";
+    case EpisodeEnd::kSuccess: return "success";
+    case EpisodeEnd::kFall: return "fall";
+    case EpisodeEnd::kTimeout: return "timeout";
+    case EpisodeEnd::kPolicyFault: return "policy_fault";
+    case EpisodeEnd::kSimFault: return "sim_fault";
   }
   return "unknown";
 }
 
-EpisodeOutcome outcome_from_string(const std::string& text) {
-  for (auto o : {EpisodeOutcome::kSuccess, EpisodeOutcome::kFall, EpisodeOutcome::kTimeout,
-                 EpisodeOutcome::kPolicyFault, EpisodeOutcome::kSimFault}) {
+EpisodeEnd outcome_from_string(const std::string& text) {
+  for (auto o : {EpisodeEnd::kSuccess, EpisodeEnd::kFall, EpisodeEnd::kTimeout,
+                 EpisodeEnd::kPolicyFault, EpisodeEnd::kSimFault}) {
     if (text == to_string(o)) return o;
   }
   throw std::invalid_argument("expected an outcome (success, fall, timeout, policy_fault, "

@@ -8,7 +8,7 @@
 
 namespace unipoint {
 
-enum class EpisodeOutcome : std::uint8_t {
+enum class EpisodeEnd : std::uint8_t {
   kSuccess,      // crossed the goal line within the time limit without falling
   kFall,         // the training termination rule fired
   kTimeout,      // still going at the time limit
@@ -16,9 +16,9 @@ enum class EpisodeOutcome : std::uint8_t {
   kSimFault,     // the simulation went non-finite: excluded from success rates, reported apart
 };
 
-const char* to_string(EpisodeOutcome outcome);
+const char* to_string(EpisodeEnd outcome);
 // Throws std::invalid_argument naming the text when it is not an outcome name.
-EpisodeOutcome outcome_from_string(const std::string& text);
+EpisodeEnd outcome_from_string(const std::string& text);
 
 // Where an episode sits in a protocol. Equal keys are the same episode in every run.
 struct EpisodeKey {
@@ -44,7 +44,7 @@ struct EpisodeSpec {
 
 struct EpisodeRecord {
   EpisodeKey key;
-  EpisodeOutcome outcome = EpisodeOutcome::kTimeout;
+  EpisodeEnd outcome = EpisodeEnd::kTimeout;
   double distance_m = 0.0;                  // progress along the track's direction
   double duration_s = 0.0;                  // simulated time until the episode ended
   double mean_velocity_error_mps = 0.0;     // |v_xy - v_cmd| averaged over the episode

@@ -177,7 +177,7 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
         rec = runner->run(*spec);
       } catch (const std::exception& e) {
         rec = EpisodeRecord{};
-        rec.outcome = EpisodeOutcome::kSimFault;
+        rec.outcome = EpisodeEnd::kSimFault;
         rec.note = std::string("runner error: ") + e.what();
       }
       rec.key = spec->key;  // the harness owns the key

@@ -62,10 +62,10 @@ std::string format_report(const std::string& protocol_name, const std::string& d
   for (const auto& r : records) hardest[r.key.method] = std::max(hardest[r.key.method], r.key.level);
   for (const auto& r : records) {
     if (r.key.condition != "nominal" || r.key.level != hardest[r.key.method]) continue;
-    if (r.outcome == EpisodeOutcome::kSimFault) continue;
+    if (r.outcome == EpisodeEnd::kSimFault) continue;
     auto& c = cells[r.key.method][r.key.terrain];
     c.second += 1;
-    if (r.outcome == EpisodeOutcome::kSuccess) c.first += 1;
+    if (r.outcome == EpisodeEnd::kSuccess) c.first += 1;
   }
   md << "## Success rate (%) at the hardest level evaluated: ours [95% CI] (paper)\n\n| method |";
   for (const auto& t : paper_terrain_order()) md << " " << t << " |";

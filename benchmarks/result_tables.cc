@@ -32,11 +32,11 @@ struct Tally {
 
   void add(const EpisodeRecord& r) {
     switch (r.outcome) {
-      case EpisodeOutcome::kSuccess: ++success; break;
-      case EpisodeOutcome::kFall: ++fall; break;
-      case EpisodeOutcome::kTimeout: ++timeout; break;
-      case EpisodeOutcome::kPolicyFault: ++policy_fault; break;
-      case EpisodeOutcome::kSimFault: ++sim_fault; return;  // excluded from every average
+      case EpisodeEnd::kSuccess: ++success; break;
+      case EpisodeEnd::kFall: ++fall; break;
+      case EpisodeEnd::kTimeout: ++timeout; break;
+      case EpisodeEnd::kPolicyFault: ++policy_fault; break;
+      case EpisodeEnd::kSimFault: ++sim_fault; return;  // excluded from every average
     }
     velocity_error_sum += r.mean_velocity_error_mps;
     illegal_contact_sum += r.illegal_contact_ratio;
@@ -75,7 +75,7 @@ std::string sim_success_csv(const std::vector<EpisodeRecord>& records, int level
   for (const auto& r : records) {
     if (r.key.level != level || r.key.condition != condition) continue;
     tally[r.key.method][r.key.terrain].add(r);
-    if (r.outcome == EpisodeOutcome::kSimFault) ++sim_faults[r.key.method];
+    if (r.outcome == EpisodeEnd::kSimFault) ++sim_faults[r.key.method];
   }
   std::ostringstream out;
   out << "method";

@@ -28,10 +28,10 @@ class ScriptedRunner : public EpisodeRunner {
     auto rng = make_stream(spec.episode_seed, spec.key.method.size(), 0, StreamPurpose::kGeneric);
     EpisodeRecord r;
     const double u = uniform01(rng);
-    r.outcome = u < 0.6 ? EpisodeOutcome::kSuccess : u < 0.9 ? EpisodeOutcome::kFall
-                                                           : EpisodeOutcome::kTimeout;
+    r.outcome = u < 0.6 ? EpisodeEnd::kSuccess : u < 0.9 ? EpisodeEnd::kFall
+                                                           : EpisodeEnd::kTimeout;
     if (spec.key.method == "nan_plugin") {
-      r.outcome = EpisodeOutcome::kPolicyFault;
+      r.outcome = EpisodeEnd::kPolicyFault;
       r.note = "action 3 is NaN";
     }
     if (spec.key.method == "throws" && spec.key.env == 1) throw std::runtime_error("boom");
@@ -155,11 +155,11 @@ TEST_F(HarnessTest, PolicyFaultsAndRunnerErrorsAreRecordedAndTheRunCompletes) {
   std::size_t policy_faults = 0, sim_faults = 0, blind = 0;
   for (const auto& rec : records) {
     if (rec.key.method == "nan_plugin") {
-      EXPECT_EQ(rec.outcome, EpisodeOutcome::kPolicyFault);
+      EXPECT_EQ(rec.outcome, EpisodeEnd::kPolicyFault);
       ++policy_faults;
     }
     if (rec.key.method == "throws" && rec.key.env == 1) {
-      EXPECT_EQ(rec.outcome, EpisodeOutcome::kSimFault);
+      EXPECT_EQ(rec.outcome, EpisodeEnd::kSimFault);
       EXPECT_EQ(rec.note, "runner error: boom");
       ++sim_faults;
     }
