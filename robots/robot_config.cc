@@ -35,6 +35,7 @@ double non_negative(const ConfigNode& node) {
 
 std::vector<JointEntry> read_joints(const ConfigNode& list, const RobotConfig& cfg, bool locked) {
   std::vector<JointEntry> out;
+  if (list.is_null()) return out;  // "locked_joints:" with nothing
   for (const ConfigNode& e : list.elements()) {
     MapReader r(e);
     JointEntry j;
