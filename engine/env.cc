@@ -1,0 +1,485 @@
+#include "engine/env.h"
+
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "engine/terrain_plane.h"
+#include "robots/physics_world.h"
+#include "sensors/height_scan.h"
+
+namespace unipoint {
+namespace {
+
+// how high above the base the scan rays start, and how far below they search (m)
+constexpr double kScanTop_m = 1.0;
+constexpr double kScanDrop_m = 4.0;
+// a manifold point closer than this counts as contact (Bullet keeps points up to its margin)
+constexpr double kContactDistance_m = 1e-3;
+
+double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+}  // namespace
+
+double RobotState::yaw() const { return yaw_of(X_WB.linear()); }
+
+Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::uint64_t run_seed,
+         int env_index)
+    : robot_(std::move(robot)), config_(config), run_seed_(run_seed), env_index_(env_index) {
+  if (!robot_) throw std::invalid_argument("Env: no robot");
+  const RobotModel& m = *robot_->model;
+  // sole frame of each foot: the bottom face centre of the foot body's lowest box collider
+  for (int body : robot_->foot_bodies) {
+    const BodyInfo& b = m.bodies().at(static_cast<std::size_t>(body));
+    const Shape* lowest = nullptr;
+    double lowest_z = INFINITY;
+    for (const Shape& s : b.collisions) {
+      if (s.kind != Shape::Kind::kBox) continue;
+      const double z = s.X_LS.translation().z() - 0.5 * s.box_size.z();
+      if (z < lowest_z) {
+        lowest_z = z;
+        lowest = &s;
+      }
+    }
+    if (!lowest) {
+      throw std::runtime_error("Env: foot body '" + b.name + "' has no box collider for its sole");
+    }
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = lowest->X_LS.translation() - Eigen::Vector3d(0, 0, 0.5 * lowest->box_size.z());
+    X_body_sole_.push_back(X);
+  }
+}
+
+Env::~Env() {
+  if (world_) {
+    sim_.reset();
+    if (terrain_object_) world_->world()->removeCollisionObject(terrain_object_.get());
+  }
+}
+
+void Env::reset(const TerrainTile& tile, std::uint64_t episode,
+                std::optional<Eigen::Vector3d> command) {
+  if (!tile.mesh || !tile.bullet || !tile.embree) {
+    throw std::invalid_argument("Env::reset: the tile needs its mesh, Bullet shape and Embree scene");
+  }
+  // tear down the previous episode's world completely (see the file comment)
+  if (world_) {
+    sim_.reset();
+    if (terrain_object_) world_->world()->removeCollisionObject(terrain_object_.get());
+    terrain_object_.reset();
+    world_.reset();
+  }
+  tile_ = tile;
+  const RobotAsset& a = *robot_;
+  const int na = a.num_actions();
+  const int nbodies = static_cast<int>(a.model->bodies().size());
+
+  auto dr_rng = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_), episode,
+                            StreamPurpose::kDomainRandomization);
+  auto delay_rng = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_), episode,
+                               StreamPurpose::kActionDelay);
+  command_rng_ = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_), episode,
+                             StreamPurpose::kCommand);
+  obs_rng_ = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_), episode,
+                         StreamPurpose::kObservationNoise);
+
+  randomization_ = config_.domain_randomization
+                       ? draw_randomization(config_.randomization, na, nbodies, dr_rng)
+                       : nominal_sample(na, nbodies, 1.0);
+  actuator_scales_.kp = randomization_.kp_scale;
+  actuator_scales_.kd = randomization_.kd_scale;
+  actuator_scales_.strength = randomization_.motor_strength;
+
+  // the world, the tile and the robot standing at the tile's start
+  PhysicsSettings ps;
+  ps.dt = config_.physics_dt_s;
+  ps.solver_iterations = config_.solver_iterations;
+  world_ = std::make_unique<PhysicsWorld>(ps);
+  terrain_object_ = std::make_unique<btCollisionObject>();
+  terrain_object_->setCollisionShape(tile.bullet->shape());
+  terrain_object_->setFriction(1.0);  // Bullet multiplies frictions: the robot's carries the draw
+  terrain_object_->setRestitution(0.0);
+  world_->world()->addCollisionObject(terrain_object_.get(), btBroadphaseProxy::StaticFilter,
+                                      btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+  const StartPose& start = tile.mesh->meta.start;
+  BuildOptions bo = standing_build_options(a, config_.physics_dt_s,
+                                           config_.domain_randomization ? &randomization_ : nullptr,
+                                           start.z);
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation() = Eigen::Vector3d(start.x, start.y, bo.X_WB.translation().z());
+  X_WB.linear() = Eigen::AngleAxisd(start.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  bo.X_WB = X_WB;
+  sim_ = std::make_unique<SimRobot>(a.model, world_->world(), bo);
+  sim_->set_friction(randomization_.friction);
+
+  // delays
+  const int max_delay =
+      static_cast<int>(std::floor(config_.max_action_delay_s / config_.physics_dt_s + 1e-9));
+  const int delay = config_.domain_randomization
+                        ? static_cast<int>(uniform_index(delay_rng, static_cast<std::uint64_t>(max_delay) + 1))
+                        : 0;
+  delay_.reset(delay, a.default_action_q);
+  obs_delay_substeps_ =
+      config_.obs_noise.enabled
+          ? static_cast<int>(uniform_index(obs_rng_, static_cast<std::uint64_t>(config_.obs_noise.max_delay_substeps) + 1))
+          : 0;
+
+  // command
+  if (command) {
+    command_ = *command;
+  } else {
+    const CommandRanges& cr = config_.commands;
+    command_ = Eigen::Vector3d(uniform(command_rng_, cr.vx_mps.lo, cr.vx_mps.hi),
+                               uniform(command_rng_, cr.vy_mps.lo, cr.vy_mps.hi),
+                               uniform(command_rng_, cr.yaw_rate_radps.lo, cr.yaw_rate_radps.hi));
+  }
+
+  // bookkeeping
+  substep_ = 0;
+  illegal_contact_s_ = 0.0;
+  action_ = prev_action_ = prev_prev_action_ = Eigen::VectorXd::Zero(na);
+  last_unclipped_tau_ = Eigen::VectorXd::Zero(na);
+  contact_force_sum_.assign(a.foot_bodies.size(), 0.0);
+  state_ = RobotState{};
+  state_.body_contact.assign(static_cast<std::size_t>(nbodies), 0);
+  state_.feet.assign(a.foot_bodies.size(), FootState{});
+  state_.tau_driven = Eigen::VectorXd::Zero(na);
+  capture_state();
+  prev_sole_velocity_W_.assign(a.foot_bodies.size(), Eigen::Vector3d::Zero());
+  delayed_state_ = state_;
+  stats_ = EpisodeStats{};
+  stats_.start_x = state_.X_WB.translation().x();
+
+  Eigen::VectorXf frame;
+  compute_proprio_frame(&frame);
+  proprio_history_.assign(kProprioHistory, frame);
+}
+
+void Env::capture_state() {
+  const RobotAsset& a = *robot_;
+  state_.X_WB = sim_->base_pose();
+  state_.v_WB_W = sim_->base_linear_velocity_W();
+  state_.w_WB_W = sim_->base_angular_velocity_W();
+  state_.q = sim_->joint_positions();
+  state_.qd = sim_->joint_velocities();
+  state_.X_W_bodies = sim_->body_poses();
+  for (std::size_t f = 0; f < a.foot_bodies.size(); ++f) {
+    state_.feet[f].X_WF =
+        state_.X_W_bodies[static_cast<std::size_t>(a.foot_bodies[f])] * X_body_sole_[f];
+  }
+}
+
+void Env::physics_substep() {
+  const RobotAsset& a = *robot_;
+  const Eigen::VectorXd& targets = delay_.at(substep_);
+  // the PD torque before the envelope, for the torque-limit count of the reward
+  for (int i = 0; i < a.num_actions(); ++i) {
+    const int dof = a.driven_dofs[static_cast<std::size_t>(i)];
+    last_unclipped_tau_(i) =
+        actuator_scales_.kp(i) * a.actuators.kp(i) * (targets(i) - sim_->joint_position(dof)) -
+        actuator_scales_.kd(i) * a.actuators.kd(i) * sim_->joint_velocity(dof);
+  }
+  state_.tau_driven = apply_pd(a, actuator_scales_, targets, sim_.get());
+  world_->step();
+  ++substep_;
+
+  // contacts of robot bodies with the terrain during this substep
+  btDispatcher* dispatcher = world_->world()->getDispatcher();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* o0 = man->getBody0();
+    const btCollisionObject* o1 = man->getBody1();
+    const bool terrain0 = o0 == terrain_object_.get(), terrain1 = o1 == terrain_object_.get();
+    if (terrain0 == terrain1) continue;  // self-contact, or nothing of ours
+    const int body = sim_->body_of(terrain0 ? o1 : o0);
+    if (body < 0) continue;
+    double impulse = 0.0;
+    bool touching = false;
+    for (int p = 0; p < man->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = man->getContactPoint(p);
+      if (pt.getDistance() <= kContactDistance_m) {
+        touching = true;
+        impulse += pt.getAppliedImpulse();
+      }
+    }
+    if (!touching) continue;
+    state_.body_contact[static_cast<std::size_t>(body)] = 1;
+    for (std::size_t f = 0; f < a.foot_bodies.size(); ++f) {
+      if (a.foot_bodies[f] == body) contact_force_sum_[f] += impulse / config_.physics_dt_s;
+    }
+  }
+
+  // sole kinematics by finite differences over the substep
+  const std::vector<Eigen::Isometry3d> prev_feet = [&] {
+    std::vector<Eigen::Isometry3d> x;
+    for (const auto& f : state_.feet) x.push_back(f.X_WF);
+    return x;
+  }();
+  capture_state();
+  for (std::size_t f = 0; f < state_.feet.size(); ++f) {
+    const Eigen::Vector3d v =
+        (state_.feet[f].X_WF.translation() - prev_feet[f].translation()) / config_.physics_dt_s;
+    const double acc = (v - prev_sole_velocity_W_[f]).norm() / config_.physics_dt_s;
+    state_.feet[f].acceleration_mps2 = std::max(state_.feet[f].acceleration_mps2, acc);
+    state_.feet[f].velocity_W = v;
+    prev_sole_velocity_W_[f] = v;
+  }
+}
+
+StepResult Env::step(const Eigen::VectorXd& action) {
+  const RobotAsset& a = *robot_;
+  if (action.size() != a.num_actions()) {
+    throw std::invalid_argument("Env::step: expected " + std::to_string(a.num_actions()) +
+                                " actions, got " + std::to_string(action.size()));
+  }
+  prev_prev_action_ = prev_action_;
+  prev_action_ = action_;
+  action_ = action;
+
+  // targets of this control step enter the delay line at its first substep
+  Eigen::VectorXd q_min(a.num_actions()), q_max(a.num_actions());
+  for (int i = 0; i < a.num_actions(); ++i) {
+    const JointInfo& j = a.model->dof_joint(a.driven_dofs[static_cast<std::size_t>(i)]);
+    q_min(i) = j.lower;
+    q_max(i) = j.upper;
+  }
+  delay_.push(substep_, action_to_joint_targets(action, config_.action_clip, a.config.action_scale,
+                                                a.default_action_q, q_min, q_max));
+  std::fill(state_.body_contact.begin(), state_.body_contact.end(), 0);
+  std::fill(contact_force_sum_.begin(), contact_force_sum_.end(), 0.0);
+  for (auto& f : state_.feet) f.acceleration_mps2 = 0.0;
+  for (int k = 0; k < config_.substeps; ++k) {
+    physics_substep();
+    if (k == config_.substeps - 2) delayed_state_ = state_;
+  }
+  if (config_.substeps == 1) delayed_state_ = state_;
+  state_.time_s += config_.control_dt_s();
+  for (std::size_t f = 0; f < state_.feet.size(); ++f) {
+    state_.feet[f].contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
+    state_.feet[f].normal_force_n = contact_force_sum_[f] / config_.substeps;
+  }
+
+  // observation history
+  Eigen::VectorXf frame;
+  compute_proprio_frame(&frame);
+  proprio_history_.erase(proprio_history_.begin());
+  proprio_history_.push_back(frame);
+
+  // rewards
+  StepResult out;
+  const RewardInputs in = reward_inputs(action);
+  out.reward = compute_rewards(config_.rewards, in);
+
+  // termination
+  int illegal = 0;
+  for (int b : a.illegal_contact_bodies) illegal += state_.body_contact[static_cast<std::size_t>(b)] != 0;
+  illegal_contact_s_ = illegal > 0 ? illegal_contact_s_ + config_.control_dt_s() : 0.0;
+  const Eigen::Vector3d base = state_.X_WB.translation();
+  scan_heights_W(*tile_.embree, base, state_.yaw(), termination_plane_scan_grid(), kScanTop_m,
+                 kScanDrop_m, &scan_points_, &scan_rays_, &scan_hits_);
+  const TerrainPlane plane = fit_terrain_plane(scan_points_, tile_.mesh->meta.pit_floor_z.value_or(0.0));
+  TerminationInputs ti;
+  ti.state_finite = state_.q.allFinite() && state_.qd.allFinite() && base.allFinite() &&
+                    state_.v_WB_W.allFinite() && state_.w_WB_W.allFinite();
+  ti.kinetic_energy_j = ti.state_finite ? sim_->kinetic_energy() : NAN;
+  ti.base_height_over_plane_m = base.z() - plane.height_at(base.x(), base.y());
+  ti.illegal_contact_duration_s = illegal_contact_s_;
+  ti.time_s = state_.time_s;
+  ti.time_limit_s = tile_.mesh->meta.time_limit_s;
+  const double goal_x = tile_.mesh->meta.goal_x;
+  ti.crossed_goal = command_.x() >= 0 ? base.x() >= goal_x : base.x() <= goal_x;
+  ti.end_at_goal = config_.end_at_goal;
+  out.termination = check_termination(config_.termination, ti);
+  // leaving the track sideways is a fall (off the beam, off the platform's side)
+  const TrackBounds& tb = tile_.mesh->meta.bounds;
+  if (out.termination == Termination::kNone &&
+      (base.y() < tb.y_min || base.y() > tb.y_max || base.x() < tb.x_min || base.x() > tb.x_max)) {
+    out.termination = Termination::kFall;
+  }
+
+  // episode sums
+  ++stats_.steps;
+  for (int i = 0; i < kNumRewardTerms; ++i) {
+    stats_.reward_sum[static_cast<std::size_t>(i)] += out.reward.weighted[static_cast<std::size_t>(i)];
+  }
+  stats_.reward_total += out.reward.total;
+  stats_.velocity_error_sum += (in.base_velocity_W - in.command_velocity_W).head<2>().norm();
+  stats_.illegal_contact_steps += illegal > 0;
+  if (ti.crossed_goal && !stats_.crossed_goal) {
+    stats_.crossed_goal = true;
+    stats_.goal_time_s = state_.time_s;
+  }
+  return out;
+}
+
+RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
+  const RobotAsset& a = *robot_;
+  RewardInputs in;
+  const Eigen::Vector3d base = state_.X_WB.translation();
+  const double yaw = state_.yaw();
+  scan_heights_W(*tile_.embree, base, yaw, reward_plane_scan_grid(), kScanTop_m, kScanDrop_m,
+                 &scan_points_, &scan_rays_, &scan_hits_);
+  const TerrainPlane plane = fit_terrain_plane(scan_points_, tile_.mesh->meta.start.z);
+  in.base_velocity_W = state_.v_WB_W;
+  in.base_yaw_rate_radps = state_.w_WB_W.z();
+  if (config_.rewards.slope_aligned_velocity) {
+    in.command_velocity_W = slope_aligned_command_W(plane, yaw, command_.x(), command_.y());
+  } else {
+    in.command_velocity_W = Eigen::Vector3d(std::cos(yaw) * command_.x() - std::sin(yaw) * command_.y(),
+                                            std::sin(yaw) * command_.x() + std::cos(yaw) * command_.y(), 0.0);
+  }
+  in.command_speed_mps = command_.head<2>().norm();
+  in.command_yaw_rate_radps = command_.z();
+  in.gravity_B = state_.projected_gravity_B();
+  in.base_height_m = base.z() - plane.height_at(base.x(), base.y());
+
+  const int na = a.num_actions();
+  in.torque_normalized.resize(na);
+  in.velocity_normalized.resize(na);
+  int violations = 0;
+  for (int i = 0; i < na; ++i) {
+    const int dof = a.driven_dofs[static_cast<std::size_t>(i)];
+    const TorqueSpeedCurve& c = a.actuators.curves[static_cast<std::size_t>(i)];
+    const double qd = state_.qd(dof), q = state_.q(dof);
+    in.torque_normalized(i) = state_.tau_driven(i) / c.peak_torque;
+    in.velocity_normalized(i) = qd / c.max_speed;
+    const JointInfo& j = a.model->dof_joint(dof);
+    const double strength = actuator_scales_.strength(i);
+    const bool pos = q < j.lower - 1e-3 || q > j.upper + 1e-3;
+    const bool vel = std::abs(qd) > c.max_speed;
+    const bool tau = std::abs(last_unclipped_tau_(i)) > strength * c.max_torque(last_unclipped_tau_(i), qd);
+    violations += pos || vel || tau;
+  }
+  in.limit_violations = violations;
+  in.action = action;
+  in.prev_action = prev_action_;
+  in.prev_prev_action = prev_prev_action_;
+
+  const SoleScanConfig sole_cfg;
+  for (const FootState& f : state_.feet) {
+    FootRewardInputs fi;
+    fi.stance = f.contact;
+    fi.velocity_W = f.velocity_W;
+    fi.acceleration_mps2 = f.acceleration_mps2;
+    if (f.contact && config_.rewards.foot_sole_scan) {
+      scan_sole(*tile_.embree, f.X_WF, sole_cfg, &fi.sole_deviation_m, &scan_rays_, &scan_hits_);
+    }
+    in.feet.push_back(std::move(fi));
+  }
+  int illegal = 0;
+  for (int b : a.illegal_contact_bodies) illegal += state_.body_contact[static_cast<std::size_t>(b)] != 0;
+  in.illegal_contact_bodies = illegal;
+  const std::string& type = tile_.mesh->meta.type;
+  in.sole_doubled = type == "gap" || type == "stones";
+  return in;
+}
+
+void Env::compute_proprio_frame(Eigen::VectorXf* frame) {
+  // the observation may be one substep old (per-episode draw), as on the robot's bus
+  const RobotState& s = obs_delay_substeps_ > 0 ? delayed_state_ : state_;
+  const RobotAsset& a = *robot_;
+  const ObservationNoise& n = config_.obs_noise;
+  const auto noise = [&](double half_width) {
+    return n.enabled ? static_cast<float>(uniform(obs_rng_, -half_width, half_width)) : 0.0f;
+  };
+  frame->resize(ProprioLayout::kSize);
+  const Eigen::Vector3d w_B = s.w_WB_B();
+  const Eigen::Vector3d g_B = s.projected_gravity_B();
+  for (int k = 0; k < 3; ++k) {
+    (*frame)(ProprioLayout::kAngVel + k) = static_cast<float>(w_B(k)) + noise(n.ang_vel_radps);
+  }
+  for (int k = 0; k < 3; ++k) {
+    (*frame)(ProprioLayout::kGravity + k) = static_cast<float>(g_B(k)) + noise(n.gravity);
+  }
+  for (int i = 0; i < kNumActions; ++i) {
+    const int dof = a.driven_dofs[static_cast<std::size_t>(i)];
+    (*frame)(ProprioLayout::kPrevAction + i) = static_cast<float>(action_(i));
+    (*frame)(ProprioLayout::kJointPos + i) =
+        static_cast<float>(s.q(dof) - a.default_action_q(i)) + noise(n.joint_pos_rad);
+    (*frame)(ProprioLayout::kJointVel + i) = static_cast<float>(s.qd(dof)) + noise(n.joint_vel_radps);
+  }
+}
+
+void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) const {
+  const RobotAsset& a = *robot_;
+  if (fields & (field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask) |
+                field_bit(ObsField::kDepth))) {
+    throw std::runtime_error(
+        "Env: point tokens and depth images need the sensor pipeline, which this Env does not "
+        "run yet (issues 6 and 7); use a policy that reads proprioception or the height map");
+  }
+  if (fields & field_bit(ObsField::kProprioHistory)) {
+    auto r = obs->proprio_history.row(row);
+    for (int h = 0; h < kProprioHistory; ++h) {
+      for (int k = 0; k < ProprioLayout::kSize; ++k) {
+        r[static_cast<std::size_t>(h * ProprioLayout::kSize + k)] = proprio_history_[static_cast<std::size_t>(h)](k);
+      }
+    }
+  }
+  if (fields & field_bit(ObsField::kCommand)) {
+    auto r = obs->command.row(row);
+    for (int k = 0; k < 3; ++k) r[static_cast<std::size_t>(k)] = static_cast<float>(command_(k));
+  }
+  const bool need_map = fields & (field_bit(ObsField::kHeightMap) | field_bit(ObsField::kPrivileged));
+  std::vector<Eigen::Vector3d> map_W;
+  const Eigen::Vector3d base = state_.X_WB.translation();
+  if (need_map) {
+    scan_heights_W(*tile_.embree, base, state_.yaw(), height_map_scan_grid(), kScanTop_m,
+                   kScanDrop_m, &map_W, &scan_rays_, &scan_hits_);
+  }
+  // a missed ray (a pit deeper than the scan) reads the deepest value the scan can report
+  const auto relative = [&](const Eigen::Vector3d& p) {
+    return std::isfinite(p.z()) ? static_cast<float>(p.z() - base.z())
+                                : static_cast<float>(-kScanDrop_m);
+  };
+  if (fields & field_bit(ObsField::kHeightMap)) {
+    auto r = obs->height_map.row(row);
+    // the matched noise is drawn from a stream of this step, so writing the observation twice
+    // gives the same map
+    auto rng = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_),
+                           static_cast<std::uint64_t>(substep_), StreamPurpose::kObservationNoise);
+    for (std::size_t k = 0; k < map_W.size(); ++k) {
+      const double noise = config_.obs_noise.enabled
+                               ? normal(rng, 0.0, config_.obs_noise.height_map_sigma_m) : 0.0;
+      r[k] = relative(map_W[k]) + static_cast<float>(noise);
+    }
+  }
+  if (fields & field_bit(ObsField::kPrivileged)) {
+    auto r = obs->privileged.row(row);
+    using L = PrivilegedLayout;
+    for (std::size_t k = 0; k < map_W.size(); ++k) r[L::kHeightScan + k] = relative(map_W[k]);
+    const Eigen::Vector3d v_B = state_.v_WB_B(), w_B = state_.w_WB_B(), g_B = state_.projected_gravity_B();
+    for (int k = 0; k < 3; ++k) {
+      r[static_cast<std::size_t>(L::kBaseLinVel + k)] = static_cast<float>(v_B(k));
+      r[static_cast<std::size_t>(L::kBaseAngVel + k)] = static_cast<float>(w_B(k));
+      r[static_cast<std::size_t>(L::kGravity + k)] = static_cast<float>(g_B(k));
+      r[static_cast<std::size_t>(L::kComOffset + k)] = static_cast<float>(randomization_.com_offset_B(k));
+    }
+    r[L::kBaseHeight] = -r[L::kHeightScan + map_W.size() / 2];  // centre cell: base over ground
+    for (int i = 0; i < kNumActions; ++i) {
+      const int dof = a.driven_dofs[static_cast<std::size_t>(i)];
+      r[static_cast<std::size_t>(L::kJointPos + i)] = static_cast<float>(state_.q(dof) - a.default_action_q(i));
+      r[static_cast<std::size_t>(L::kJointVel + i)] = static_cast<float>(state_.qd(dof));
+      const int child_body = dof + 1;
+      r[static_cast<std::size_t>(L::kLinkMassScale + i)] =
+          randomization_.body_mass_scale.size() > child_body
+              ? static_cast<float>(randomization_.body_mass_scale(child_body)) : 1.0f;
+    }
+    r[L::kBaseMass] = static_cast<float>(a.model->bodies()[0].mass *
+                                             (randomization_.body_mass_scale.size() > 0
+                                                  ? randomization_.body_mass_scale(0) : 1.0) +
+                                         randomization_.payload_kg);
+    r[L::kPayload] = static_cast<float>(randomization_.payload_kg);
+    r[L::kActionDelay] = static_cast<float>(delay_.delay_substeps() * config_.physics_dt_s);
+    r[L::kObsDelay] = static_cast<float>(obs_delay_substeps_ * config_.physics_dt_s);
+    r[L::kFriction] = static_cast<float>(randomization_.friction);
+    const int flag = tile_.mesh->meta.terrain_flag;
+    for (int t = 0; t < 8; ++t) r[static_cast<std::size_t>(L::kTerrainFlag + t)] = t == flag ? 1.0f : 0.0f;
+  }
+}
+
+}  // namespace unipoint

@@ -1,0 +1,124 @@
+#pragma once
+// One locomotion environment: a Bullet world with the robot on one terrain tile, stepped at
+// 50 Hz with physics substeps, producing the paper's observations, reward terms and terminations.
+//
+// Every episode is built afresh (a new Bullet world, the robot rebuilt with its randomized masses)
+// and every random draw comes from streams keyed by (run seed, environment, episode), so an
+// episode's trajectory depends only on its seeds — not on what the environment ran before, nor on
+// which thread runs it.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/random_stream.h"
+#include "engine/action_delay.h"
+#include "engine/env_config.h"
+#include "engine/observation.h"
+#include "engine/rewards.h"
+#include "engine/robot_state.h"
+#include "engine/termination.h"
+#include "robots/robot.h"
+#include "terrains/terrain_grid.h"
+
+namespace unipoint {
+
+class PhysicsWorld;
+class SimRobot;
+
+struct StepResult {
+  RewardBreakdown reward;
+  Termination termination = Termination::kNone;
+  bool done() const { return termination != Termination::kNone; }
+};
+
+// Sums over an episode, for logs and the benchmark's episode records.
+struct EpisodeStats {
+  int steps = 0;
+  std::array<double, kNumRewardTerms> reward_sum{};  // weighted, per term
+  double reward_total = 0.0;
+  double velocity_error_sum = 0.0;  // |v_xy - v*_xy| per step
+  int illegal_contact_steps = 0;
+  double start_x = 0.0;
+  bool crossed_goal = false;
+  double goal_time_s = -1.0;
+};
+
+class Env {
+ public:
+  Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::uint64_t run_seed,
+      int env_index);
+  ~Env();
+  Env(const Env&) = delete;
+  Env& operator=(const Env&) = delete;
+
+  // Starts episode `episode` on `tile`. `command` (v_x, v_y, yaw rate) fixes the command;
+  // nullopt samples it from the configured ranges.
+  void reset(const TerrainTile& tile, std::uint64_t episode,
+             std::optional<Eigen::Vector3d> command = std::nullopt);
+  // One control step. `action` has 23 entries (policy units); non-finite actions are the
+  // caller's to catch (the harness records them as a policy fault before calling).
+  StepResult step(const Eigen::VectorXd& action);
+
+  // Writes this environment's row `row` of every field in `fields` (allocated by the caller).
+  void write_observation(ObsFieldMask fields, int row, Observation* obs) const;
+
+  const RobotState& state() const { return state_; }
+  const EpisodeStats& stats() const { return stats_; }
+  const TerrainMesh& terrain() const { return *tile_.mesh; }
+  const RobotAsset& robot() const { return *robot_; }
+  const EnvConfig& config() const { return config_; }
+  Eigen::Vector3d command() const { return command_; }
+  int env_index() const { return env_index_; }
+  // Distance walked along the track's +x since the episode start (m).
+  double progress_m() const { return state_.X_WB.translation().x() - stats_.start_x; }
+  // The action delay of this episode, in physics substeps.
+  int action_delay_substeps() const { return delay_.delay_substeps(); }
+
+ private:
+  void physics_substep();
+  void capture_state();
+  void compute_proprio_frame(Eigen::VectorXf* frame);
+  RewardInputs reward_inputs(const Eigen::VectorXd& action) const;
+
+  std::shared_ptr<const RobotAsset> robot_;
+  EnvConfig config_;
+  std::uint64_t run_seed_;
+  int env_index_;
+
+  // per episode
+  TerrainTile tile_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<class btCollisionObject> terrain_object_;
+  std::unique_ptr<SimRobot> sim_;
+  RandomizationSample randomization_;
+  ActuatorScales actuator_scales_;
+  ActionDelayBuffer delay_;
+  RandomEngine obs_rng_;
+  RandomEngine command_rng_;
+  Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  int obs_delay_substeps_ = 0;
+  long substep_ = 0;
+
+  RobotState state_;
+  RobotState delayed_state_;  // the state one substep before the end of the control step
+  std::vector<Eigen::Vector3d> prev_sole_velocity_W_;
+  std::vector<double> contact_force_sum_;
+  Eigen::VectorXd last_unclipped_tau_;
+  Eigen::VectorXd action_, prev_action_, prev_prev_action_;
+  std::vector<Eigen::VectorXf> proprio_history_;  // kProprioHistory frames, oldest first
+  double illegal_contact_s_ = 0.0;
+  EpisodeStats stats_;
+
+  // sole frames of the feet in their bodies (lowest box collider's bottom face centre)
+  std::vector<Eigen::Isometry3d> X_body_sole_;
+  // scratch for the scans
+  mutable std::vector<Eigen::Vector3d> scan_points_;
+  mutable std::vector<Ray> scan_rays_;
+  mutable std::vector<RayHit> scan_hits_;
+};
+
+}  // namespace unipoint

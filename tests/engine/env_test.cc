@@ -1,0 +1,120 @@
+#include "engine/env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "terrains/terrain_generator.h"
+
+namespace unipoint {
+namespace {
+
+std::shared_ptr<const RobotAsset> robot() {
+  static const auto asset = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  return asset;
+}
+
+TerrainTile make_tile(TerrainType type, int level) {
+  TerrainTile t;
+  t.mesh = std::make_shared<const TerrainMesh>(generate_level_tile(type, level, 7));
+  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh);
+  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh);
+  return t;
+}
+
+EnvConfig quiet_config() {
+  EnvConfig c;
+  c.domain_randomization = false;
+  c.obs_noise.enabled = false;
+  return c;
+}
+
+TEST(Env, StandsStillUnderZeroActions) {
+  const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
+  Env env(robot(), quiet_config(), 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  const double z0 = env.state().X_WB.translation().z();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+  for (int i = 0; i < 150; ++i) {  // 3 s
+    const StepResult r = env.step(zero);
+    ASSERT_FALSE(r.done()) << "terminated (" << to_string(r.termination) << ") at step " << i;
+  }
+  EXPECT_NEAR(env.state().X_WB.translation().z(), z0, 0.03);
+  EXPECT_NEAR(env.state().projected_gravity_B().z(), -1.0, 0.01);
+  // both feet carry the robot: their normal forces add up to its weight
+  double force = 0;
+  for (const auto& f : env.state().feet) {
+    EXPECT_TRUE(f.contact);
+    force += f.normal_force_n;
+  }
+  EXPECT_NEAR(force, robot()->model->total_mass() * 9.81, 0.1 * robot()->model->total_mass() * 9.81);
+  // standing still at a zero command scores full tracking and no penalty for height
+  const StepResult r = env.step(zero);
+  EXPECT_GT(r.reward.term[static_cast<int>(RewardTerm::kLinVelXY)], 0.95);
+  EXPECT_LT(r.reward.term[static_cast<int>(RewardTerm::kBaseHeight)], 0.01);
+  EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kIllegalContact)], 0.0);
+}
+
+TEST(Env, ScriptedCollapseTerminatesAsAFall) {
+  const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
+  Env env(robot(), quiet_config(), 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  // deep squat far beyond the stance: knees fully bent, hips flexed
+  Eigen::VectorXd squat = Eigen::VectorXd::Zero(kNumActions);
+  for (int i : {3, 9}) squat(i) = 10.0;       // knees
+  for (int i : {0, 6}) squat(i) = -10.0;      // hip pitch
+  Termination t = Termination::kNone;
+  for (int i = 0; i < 250 && t == Termination::kNone; ++i) t = env.step(squat).termination;
+  EXPECT_TRUE(t == Termination::kFall || t == Termination::kIllegalContact) << to_string(t);
+}
+
+TEST(Env, SameSeedsSameTrajectoryBitwise) {
+  const TerrainTile tile = make_tile(TerrainType::kDiscrete, 4);
+  EnvConfig cfg;  // randomization and noise on
+  Env a(robot(), cfg, 3, 5), b(robot(), cfg, 3, 5);
+  a.reset(tile, 11);
+  b.reset(tile, 11);
+  // b runs an unrelated episode first: history must not leak into episode 11
+  b.reset(tile, 99);
+  for (int i = 0; i < 20; ++i) b.step(Eigen::VectorXd::Constant(kNumActions, 0.3));
+  b.reset(tile, 11);
+  auto rng = make_stream(1, 0, 0, StreamPurpose::kGeneric);
+  Observation oa, ob;
+  const ObsFieldMask mask = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kPrivileged);
+  oa.allocate(1, mask);
+  ob.allocate(1, mask);
+  for (int i = 0; i < 100; ++i) {
+    Eigen::VectorXd act(kNumActions);
+    for (int k = 0; k < kNumActions; ++k) act(k) = normal(rng, 0.0, 0.5);
+    const StepResult ra = a.step(act), rb = b.step(act);
+    ASSERT_EQ(ra.reward.total, rb.reward.total) << "step " << i;
+    ASSERT_EQ(ra.termination, rb.termination);
+    if (ra.done()) break;
+  }
+  EXPECT_EQ(a.state().q, b.state().q);
+  a.write_observation(mask, 0, &oa);
+  b.write_observation(mask, 0, &ob);
+  EXPECT_EQ(oa.proprio_history.data, ob.proprio_history.data);
+  EXPECT_EQ(oa.privileged.data, ob.privileged.data);
+}
+
+TEST(Env, RandomizedDelayAndCommandComeFromTheEpisodeSeed) {
+  const TerrainTile tile = make_tile(TerrainType::kSlope, 2);
+  Env env(robot(), EnvConfig{}, 3, 0);
+  std::set<int> delays;
+  for (std::uint64_t e = 0; e < 40; ++e) {
+    env.reset(tile, e);
+    delays.insert(env.action_delay_substeps());
+    const Eigen::Vector3d c = env.command();
+    EXPECT_GE(c.x(), -1.0);
+    EXPECT_LE(c.x(), 1.2);
+    EXPECT_LE(std::abs(c.y()), 0.55);
+    EXPECT_LE(std::abs(c.z()), 1.2);
+  }
+  EXPECT_EQ(*delays.begin(), 0);
+  EXPECT_EQ(*delays.rbegin(), 8);  // 0..40 ms at 5 ms substeps
+}
+
+}  // namespace
+}  // namespace unipoint
