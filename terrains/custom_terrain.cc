@@ -13,13 +13,16 @@
 #include "core/config_yaml.h"
 #include "terrains/primitives.h"
 #include "terrains/terrain_metadata_json.h"
+#include "terrains/track_layout.h"
 
 namespace unipoint {
 namespace {
 
-constexpr double kDefaultStartInset_m = 1.5;
-constexpr double kDefaultGoalInset_m = 2.0;
-constexpr double kReferenceSpeed_mps = 0.5;
+// the defaults of a generated tile's track, written once in TrackLayout
+const TrackLayout kTrack{};
+const double kDefaultStartInset_m = kTrack.start_x_m;
+const double kDefaultGoalInset_m = kTrack.goal_length_m - kTrack.goal_past_obstacle_m;
+const double kReferenceSpeed_mps = kTrack.reference_speed_mps;
 
 std::vector<double> fixed_vector(const ConfigNode& n, std::size_t size) {
   std::vector<double> v = n.as<std::vector<double>>();
@@ -29,10 +32,10 @@ std::vector<double> fixed_vector(const ConfigNode& n, std::size_t size) {
   return v;
 }
 
-std::optional<ConfigNode> require_child(MapReader& r, const ConfigNode& n, std::string_view key) {
+ConfigNode require_child(MapReader& r, const ConfigNode& n, std::string_view key) {
   auto c = r.child(key);
   if (!c) n.fail("required key '" + std::string(key) + "' is missing");
-  return c;
+  return *c;
 }
 
 SurfaceKind read_surface(MapReader& r, SurfaceKind fallback) {
@@ -50,8 +53,8 @@ Block read_box(const ConfigNode& n) {
   MapReader r(n);
   std::vector<double> lo, hi;
   if (r.has("center") || r.has("size")) {
-    const std::vector<double> c = fixed_vector(*require_child(r, n, "center"), 3);
-    const std::vector<double> s = fixed_vector(*require_child(r, n, "size"), 3);
+    const std::vector<double> c = fixed_vector(require_child(r, n, "center"), 3);
+    const std::vector<double> s = fixed_vector(require_child(r, n, "size"), 3);
     for (int k = 0; k < 3; ++k) {
       lo.push_back(c[k] - 0.5 * s[k]);
       hi.push_back(c[k] + 0.5 * s[k]);
@@ -73,9 +76,9 @@ Block read_box(const ConfigNode& n) {
 
 Block read_ramp(const ConfigNode& n) {
   MapReader r(n);
-  const std::vector<double> lo = fixed_vector(*require_child(r, n, "min"), 3);
-  const std::vector<double> hi = fixed_vector(*require_child(r, n, "max"), 2);
-  const std::vector<double> top = fixed_vector(*require_child(r, n, "top_z"), 2);
+  const std::vector<double> lo = fixed_vector(require_child(r, n, "min"), 3);
+  const std::vector<double> hi = fixed_vector(require_child(r, n, "max"), 2);
+  const std::vector<double> top = fixed_vector(require_child(r, n, "top_z"), 2);
   Block b = make_ramp(lo[0], hi[0], lo[1], hi[1], lo[2], top[0], top[1],
                       read_surface(r, SurfaceKind::kObstacle));
   r.read("bottom", &b.bottom_face);
@@ -87,8 +90,8 @@ Block read_ramp(const ConfigNode& n) {
 
 Block read_plate(const ConfigNode& n) {
   MapReader r(n);
-  const std::vector<double> lo = fixed_vector(*require_child(r, n, "min"), 2);
-  const std::vector<double> hi = fixed_vector(*require_child(r, n, "max"), 2);
+  const std::vector<double> lo = fixed_vector(require_child(r, n, "min"), 2);
+  const std::vector<double> hi = fixed_vector(require_child(r, n, "max"), 2);
   const double z = r.require<double>("z");
   Block b = make_plate(lo[0], hi[0], lo[1], hi[1], z, read_surface(r, SurfaceKind::kObstacle));
   r.finish();

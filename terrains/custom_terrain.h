@@ -17,9 +17,10 @@
 // surface is ground, obstacle (default) or pit_floor; `bottom: true` adds a bottom face (for a
 // block that floats). Unknown keys are errors.
 //
-// Defaults for what a file leaves out: track bounds = the mesh's xy bounds; start 1.5 m inside
-// the -x end on the bounds' centre line, facing +x; goal line 2 m inside the +x end; time limit =
-// ceil(start-to-goal distance / 0.5 m/s) (the generated tiles' rule, terrains/README.md).
+// Defaults for what a file leaves out (TrackLayout's numbers): track bounds = the mesh's xy
+// bounds; start 1.5 m inside the -x end on the bounds' centre line, facing +x; goal line 2 m
+// inside the +x end; time limit = ceil(start-to-goal distance / 0.5 m/s) (the generated tiles'
+// rule, terrains/README.md).
 
 #include <filesystem>
 #include <memory>

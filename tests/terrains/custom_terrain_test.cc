@@ -9,6 +9,11 @@
 
 #include "ray_probe.h"
 
+// assimp 5.2's STL importer leaks its half-built mesh (~2.4 KB) when it throws on a truncated
+// ASCII STL (bad_meshes/truncated.stl). That is assimp's bug, not ours: tell LeakSanitizer (in
+// sanitizer builds; elsewhere this hook is never called) to ignore leaks from inside assimp only.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libassimp.so"; }
+
 namespace unipoint {
 namespace {
 
