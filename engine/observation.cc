@@ -130,8 +130,8 @@ int Observation::num_tokens() const {
 }
 
 float token_frame_encoding(int frame_slot, int frames) {
-  if (frames <= 1) return 0.0f;
-  return static_cast<float>(frame_slot - (frames - 1)) / static_cast<float>(frames - 1);
+  if (frames <= 1) return 1.0f;
+  return static_cast<float>(frame_slot) / static_cast<float>(frames - 1);
 }
 
 }  // namespace unipoint

@@ -133,7 +133,7 @@ struct Observation {
 std::vector<std::int64_t> expected_shape(ObsField f, int batch, int num_tokens = kNumTokens);
 
 // Frame encoding of the token channel 3 for frame slot j (0 = oldest .. G-1 = newest):
-// (j - (G-1)) / (G-1), i.e. -1 for the oldest frame and 0 for the current one.
+// j / (G-1), i.e. 0 for the oldest frame and 1 for the current one (as sensors/token_stack.h).
 float token_frame_encoding(int frame_slot, int frames = kTokenFrames);
 
 }  // namespace unipoint

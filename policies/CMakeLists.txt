@@ -5,7 +5,7 @@
 find_package(Torch REQUIRED)
 set(TORCH_SOURCES torch_runtime.cc networks.cc torch_policies.cc)
 unipoint_library(unipoint_policies
-  SOURCES ${TORCH_SOURCES} network_kind.cc policy.cc plugin_policy.cc process_policy.cc
+  SOURCES ${TORCH_SOURCES} network_kind.cc policy.cc plugin_policy.cc process_policy.cc compute_table.cc
   PUBLIC_DEPS unipoint_core unipoint_engine
   PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # torch's own headers warn under -Wextra; they are third-party, so mark them SYSTEM
@@ -43,3 +43,6 @@ function(unipoint_policies_tests_use_torch)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL unipoint_policies_tests_use_torch)
+
+set_source_files_properties(compute_table.cc PROPERTIES COMPILE_DEFINITIONS
+  UNIPOINT_PAPER_COMPUTE_CSV="${PROJECT_SOURCE_DIR}/benchmarks/reference/paper_compute.csv")

@@ -73,7 +73,7 @@ CheckpointMeta read_checkpoint_meta(const std::filesystem::path& path);
 // A TorchScript module per the convention in docs/observation.md.
 std::unique_ptr<Policy> open_torchscript_policy(const std::filesystem::path& path);
 
-// Parameters of a TorchScript module (-1 if the file cannot be read).
+// Parameters plus buffers of a TorchScript module (-1 if the file cannot be read).
 std::int64_t torchscript_parameter_count(const std::filesystem::path& path);
 
 }  // namespace unipoint

@@ -114,13 +114,14 @@ torch::Tensor linear_attention(const torch::Tensor& q, const torch::Tensor& k,
 
 torch::Tensor softmax_attention(const torch::Tensor& q, const torch::Tensor& k,
                                 const torch::Tensor& v, const torch::Tensor& mask) {
+  // the 1/sqrt(d) scale goes on q ([N, d]) rather than on the [N, N] scores, and masking is an
+  // additive bias: both keep the number of passes over the N x N matrix at three
   const double scale = 1.0 / std::sqrt(static_cast<double>(q.size(-1)));
-  torch::Tensor scores = matmul_counted(q, k.transpose(-1, -2)) * scale;  // [B, h, N, N]
-  const torch::Tensor key_valid = mask.unsqueeze(1).unsqueeze(2) > 0.5;
-  scores = scores.masked_fill(key_valid.logical_not(), -1e9);
-  // a finite fill keeps an all-masked row finite; multiplying by the mask then zeroes it
-  const torch::Tensor w = torch::softmax(scores, -1) * mask.unsqueeze(1).unsqueeze(2);
-  return matmul_counted(w, v);
+  const torch::Tensor bias = ((mask - 1.0f) * 1e9f).unsqueeze(1).unsqueeze(2);  // [B, 1, 1, N]
+  const torch::Tensor scores = matmul_counted(q * scale, k.transpose(-1, -2)) + bias;
+  // with every key masked the row is uniform over them: finite, and (as masked tokens are zeroed
+  // at the input) independent of what the padding held
+  return matmul_counted(torch::softmax(scores, -1), v);
 }
 
 SelfAttentionImpl::SelfAttentionImpl(std::int64_t dim, std::int64_t heads, bool softmax)
@@ -172,9 +173,10 @@ torch::Tensor CrossAttentionImpl::forward(const torch::Tensor& s, const torch::T
   // u_h = W_k,h^T q_h, so that u_h . p_n = q_h . (W_k,h p_n)
   const torch::Tensor u = matmul_counted(q, key_weight).squeeze(2);  // [B, h, d]
   const double scale = 1.0 / std::sqrt(static_cast<double>(point_dim_));
-  torch::Tensor scores = matmul_counted(u, points.transpose(1, 2)) * scale;  // [B, h, N]
-  const torch::Tensor valid = mask.unsqueeze(1);
-  scores = scores.masked_fill(valid < 0.5, -1e9);
+  const torch::Tensor valid = mask.unsqueeze(1);  // [B, 1, N]
+  const torch::Tensor scores =
+      matmul_counted(u * scale, points.transpose(1, 2)) + (valid - 1.0f) * 1e9f;  // [B, h, N]
+  // times the mask: with no valid token at all the context is 0 rather than an average of padding
   const torch::Tensor w = torch::softmax(scores, -1) * valid;
   const torch::Tensor context = matmul_counted(w, points);  // [B, h, d]
   return linear(out, context.reshape({b, heads_ * point_dim_}));

@@ -311,6 +311,8 @@ std::int64_t torchscript_parameter_count(const std::filesystem::path& path) {
     torch::jit::Module m = torch::jit::load(path.string());
     std::int64_t n = 0;
     for (const auto& p : m.parameters()) n += p.numel();
+    // exported policies often hold frozen weights as buffers
+    for (const auto& b : m.buffers()) n += b.numel();
     return n;
   } catch (const std::exception&) {
     return -1;

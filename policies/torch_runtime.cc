@@ -4,6 +4,8 @@
 #include <ATen/Version.h>
 #include <torch/version.h>
 
+#include <malloc.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,6 +41,14 @@ TorchRuntimeInfo torch_runtime_info() {
     }
   }
   return info;
+}
+
+void set_torch_threads(int threads) { at::set_num_threads(threads); }
+
+void configure_torch_for_latency(int threads) {
+  set_torch_threads(threads);
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
 }
 
 }  // namespace unipoint

@@ -14,4 +14,12 @@ struct TorchRuntimeInfo {
 
 TorchRuntimeInfo torch_runtime_info();
 
+// Sets libtorch's intra-op thread count (1 for the batch-1 latency figures).
+void set_torch_threads(int threads);
+
+// For latency measurements and deployment-like runs: `threads` intra-op threads, and glibc malloc
+// told to keep freed blocks instead of returning every tensor above 128 KiB to the kernel (each
+// fresh mapping costs page faults that, at batch 1, rival the arithmetic).
+void configure_torch_for_latency(int threads);
+
 }  // namespace unipoint

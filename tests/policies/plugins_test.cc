@@ -182,8 +182,9 @@ TEST(Observation, ValidateNamesTheFieldAndShapes) {
   }
   EXPECT_EQ(obs_field_from_name("token_mask"), ObsField::kTokenMask);
   EXPECT_THROW(obs_field_from_name("tokenmask"), std::runtime_error);
-  EXPECT_EQ(token_frame_encoding(0), -1.0f);
-  EXPECT_EQ(token_frame_encoding(4), 0.0f);
+  EXPECT_EQ(token_frame_encoding(0), 0.0f);
+  EXPECT_EQ(token_frame_encoding(2), 0.5f);
+  EXPECT_EQ(token_frame_encoding(4), 1.0f);
 }
 
 }  // namespace
