@@ -16,7 +16,7 @@ file(GLOB UNIPOINT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_executable(unipoint ${UNIPOINT_CLI_SOURCES})
 target_compile_options(unipoint PRIVATE ${UNIPOINT_WARNING_FLAGS})
 target_include_directories(unipoint PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(unipoint PRIVATE unipoint_core unipoint_terrains unipoint_benchmarks unipoint_policies CLI11::CLI11
+target_link_libraries(unipoint PRIVATE unipoint_core unipoint_terrains unipoint_robots unipoint_benchmarks unipoint_policies CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # put the executable at the top of the build folder: build/<preset>/unipoint
 set_target_properties(unipoint PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

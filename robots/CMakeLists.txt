@@ -16,3 +16,17 @@ if(UNIPOINT_BUILD_TESTS)
                    -DREF=${CMAKE_CURRENT_SOURCE_DIR}/dr02
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_generated.cmake)
 endif()
+
+# `unipoint robot info` on the DR02 and on a bad URDF (the unipoint executable is defined in
+# benchmarks/, generator expressions resolve after every folder is read)
+if(UNIPOINT_BUILD_TESTS)
+  add_test(NAME robots.cli_info
+           COMMAND unipoint robot info --config ${CMAKE_CURRENT_SOURCE_DIR}/dr02/robot.yaml)
+  set_tests_properties(robots.cli_info PROPERTIES PASS_REGULAR_EXPRESSION
+    "75\\.100 kg, 31 DoF, 23 driven, 8 locked.*standing height 0\\.885")
+  add_test(NAME robots.cli_info_bad_urdf
+           COMMAND unipoint robot info --urdf
+                   ${PROJECT_SOURCE_DIR}/tests/robots/testdata/bad/negative_mass.urdf)
+  set_tests_properties(robots.cli_info_bad_urdf PROPERTIES PASS_REGULAR_EXPRESSION
+    "unipoint: error: .*negative_mass\\.urdf: link 'arm': <inertial><mass value=\"-1\\.5\">")
+endif()

@@ -72,6 +72,7 @@ ContactStats PhysicsWorld::contact_stats() const {
     const btPersistentManifold* manifold = d->getManifoldByIndexInternal(m);
     for (int p = 0; p < manifold->getNumContacts(); ++p) {
       const double dist = manifold->getContactPoint(p).getDistance();
+      ++stats.manifold_points;
       if (dist > 0) continue;
       ++stats.points;
       stats.deepest_penetration = std::max(stats.deepest_penetration, -dist);

@@ -21,6 +21,8 @@ struct PhysicsSettings {
 
 // Contacts of the last step.
 struct ContactStats {
+  int manifold_points = 0;         // every contact point the solver sees (incl. speculative ones
+                                   // up to 2 cm apart)
   int points = 0;                  // contact points with distance <= 0 (touching or penetrating)
   double deepest_penetration = 0;  // m, max(0, -distance) over those points
 };
