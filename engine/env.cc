@@ -74,6 +74,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
     world_.reset();
   }
   tile_ = tile;
+  episode_ = episode;
   const RobotAsset& a = *robot_;
   const int na = a.num_actions();
   const int nbodies = static_cast<int>(a.model->bodies().size());
@@ -441,7 +442,8 @@ void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) cons
     // the matched noise is drawn from a stream of this step, so writing the observation twice
     // gives the same map
     auto rng = make_stream(run_seed_, static_cast<std::uint64_t>(env_index_),
-                           static_cast<std::uint64_t>(substep_), StreamPurpose::kObservationNoise);
+                           mix64(episode_) ^ static_cast<std::uint64_t>(substep_),
+                           StreamPurpose::kObservationNoise);
     for (std::size_t k = 0; k < map_W.size(); ++k) {
       const double noise = config_.obs_noise.enabled
                                ? normal(rng, 0.0, config_.obs_noise.height_map_sigma_m) : 0.0;

@@ -90,6 +90,7 @@ class Env {
   int env_index_;
 
   // per episode
+  std::uint64_t episode_ = 0;
   TerrainTile tile_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<class btCollisionObject> terrain_object_;

@@ -1,0 +1,50 @@
+#pragma once
+// The episode runner of `unipoint bench`: one Env and the method's policy per worker, one
+// evaluation episode per call, on the protocol's tile at the protocol's command, ending at the
+// goal line, a fall, or the tile's time limit.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "benchmarks/harness.h"
+#include "engine/env.h"
+#include "policies/policy.h"
+#include "terrains/terrain_grid.h"
+
+namespace unipoint {
+
+struct EnvRunnerShared {
+  std::shared_ptr<const RobotAsset> robot;
+  std::shared_ptr<const TerrainGrid> grid;   // every (type, level) tile, built once for all workers
+  EnvConfig env;                             // evaluation: end_at_goal on
+  std::uint64_t run_seed = 0;
+  std::map<std::string, std::string> method_specs;  // method name -> policy spec
+};
+
+// The policy spec of a method for one training seed: "{seed}" in the spec is replaced by the
+// seed index, so "policies/checkpoints/blind_s{seed}.ckpt" names one checkpoint per seed.
+std::string policy_spec_for_seed(const std::string& spec, int seed);
+
+class EnvEpisodeRunner : public EpisodeRunner {
+ public:
+  EnvEpisodeRunner(std::shared_ptr<const EnvRunnerShared> shared, int worker);
+  EpisodeRecord run(const EpisodeSpec& spec) override;
+
+ private:
+  Policy& policy_for(const std::string& method, int seed);
+
+  std::shared_ptr<const EnvRunnerShared> shared_;
+  Env env_;
+  std::map<std::pair<std::string, int>, std::unique_ptr<Policy>> policies_;
+  Observation obs_;
+  ActionBatch actions_;
+};
+
+// Builds the shared part for a protocol: loads the robot, generates the grid (tiles seeded by
+// the protocol's run seed), and checks that every method's policy opens — so that a missing
+// checkpoint or an unknown method fails before any episode runs.
+std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& protocol,
+                                                              const EnvConfig& env);
+
+}  // namespace unipoint
