@@ -5,7 +5,7 @@
 find_package(Torch REQUIRED)
 set(TORCH_SOURCES torch_runtime.cc networks.cc torch_policies.cc)
 unipoint_library(unipoint_policies
-  SOURCES ${TORCH_SOURCES} network_kind.cc policy.cc plugin_policy.cc process_policy.cc compute_table.cc
+  SOURCES ${TORCH_SOURCES} network_kind.cc policy.cc plugin_policy.cc process_policy.cc compute_table.cc unipoint_fast.cc
   PUBLIC_DEPS unipoint_core unipoint_engine
   PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 # torch's own headers warn under -Wextra; they are third-party, so mark them SYSTEM
@@ -43,6 +43,26 @@ function(unipoint_policies_tests_use_torch)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL unipoint_policies_tests_use_torch)
+
+# The batch-1 Eigen forward (unipoint_fast.cc) is ~2x faster with AVX2 + FMA. Use them when the
+# build host has them (the project is built where it runs); a runtime check in torch_policies.cc
+# falls back to the torch forward on a CPU without them. Eigen instantiations are shared between
+# translation units, so a binary built this way should not be copied to a pre-2013 x86 CPU.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs("
+  #include <immintrin.h>
+  int main() {
+    if (!__builtin_cpu_supports(\"avx2\") || !__builtin_cpu_supports(\"fma\")) return 1;
+    __m256 a = _mm256_set1_ps(1.0f);
+    a = _mm256_fmadd_ps(a, a, a);
+    return _mm256_cvtss_f32(a) == 2.0f ? 0 : 1;
+  }" UNIPOINT_HOST_HAS_AVX2_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+if(UNIPOINT_HOST_HAS_AVX2_FMA)
+  set_source_files_properties(unipoint_fast.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(torch_policies.cc PROPERTIES COMPILE_DEFINITIONS UNIPOINT_FAST_AVX2=1)
+endif()
 
 set_source_files_properties(compute_table.cc PROPERTIES COMPILE_DEFINITIONS
   UNIPOINT_PAPER_COMPUTE_CSV="${PROJECT_SOURCE_DIR}/benchmarks/reference/paper_compute.csv")

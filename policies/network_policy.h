@@ -57,6 +57,10 @@ class NetworkPolicy final : public Policy {
       const std::filesystem::path& path, std::optional<NetworkKind> expected = std::nullopt);
   const CheckpointMeta& meta() const { return meta_; }
 
+  // Batch-1 mean actions of the linear-attention UniPoint kinds run through a plain-Eigen
+  // forward (policies/unipoint_fast.h) unless disabled; on by default.
+  void set_fast_path(bool enabled);
+
   // The torch module (policies-private users: trainer, tests); see policies/networks.h.
   nets::ActorCriticImpl& module() const;
 

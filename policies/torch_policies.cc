@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "policies/network_policy.h"
 #include "policies/networks.h"
+#include "policies/unipoint_fast.h"
 
 namespace unipoint {
 namespace {
@@ -98,6 +99,76 @@ PolicyResult error_result(const std::string& name, const std::string& what) {
 
 struct NetworkPolicy::Impl {
   nets::ActorCritic net{nullptr};
+  // batch-1 Eigen forward (policies/unipoint_fast.h), rebuilt whenever the weights change
+  bool fast_enabled = true;
+  UniPointFastWeights fast;
+  std::int64_t fast_version = -1;
+
+  static bool cpu_supports_fast() {
+#if defined(UNIPOINT_FAST_AVX2)
+    // unipoint_fast.cc was compiled with -mavx2 -mfma
+    static const bool ok = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return ok;
+#else
+    return true;
+#endif
+  }
+
+  bool fast_applies(NetworkKind k) const {
+    return fast_enabled && cpu_supports_fast() && (k == NetworkKind::kUniPoint || k == NetworkKind::kUniPointVoxel005 ||
+                            k == NetworkKind::kUniPointVoxel02);
+  }
+
+  // Sum of the parameters' version counters: any in-place update (optimizer step, load) bumps it.
+  std::int64_t weights_version() const {
+    std::int64_t v = 0;
+    for (const auto& p : net->parameters()) v += static_cast<std::int64_t>(p._version());
+    return v;
+  }
+
+  void refresh_fast() {
+    const std::int64_t version = weights_version();
+    if (version == fast_version) return;
+    const auto params = net->named_parameters();
+    auto get = [&](const std::string& key) {
+      const torch::Tensor* t = params.find(key);
+      if (!t) throw std::runtime_error("fast path: no parameter '" + key + "'");
+      return t->detach().to(torch::kFloat32).contiguous();
+    };
+    auto matrix = [&](const std::string& key) {
+      const torch::Tensor t = get(key);
+      return RowMatrixXf(Eigen::Map<const RowMatrixXf>(t.data_ptr<float>(), t.size(0), t.size(1)));
+    };
+    auto vector = [&](const std::string& key) {
+      const torch::Tensor t = get(key);
+      return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel()));
+    };
+    auto layer = [&](const std::string& prefix) {
+      return DenseLayer{matrix(prefix + ".weight"), vector(prefix + ".bias")};
+    };
+    UniPointFastWeights w;
+    w.embed = layer("points.embed");
+    for (int i = 0; i < 2; ++i) {
+      const std::string a = "points.attention" + std::to_string(i + 1);
+      w.attention[i].qkv = layer(a + ".qkv");
+      w.attention[i].norm_w = vector(a + ".norm.weight");
+      w.attention[i].norm_b = vector(a + ".norm.bias");
+    }
+    w.heads = 2;
+    w.proprio[0] = layer("proprio.l0");
+    w.proprio[1] = layer("proprio.l1");
+    w.query = layer("cross_attention.query");
+    const torch::Tensor key = get("cross_attention.key_weight");
+    for (std::int64_t h = 0; h < key.size(0); ++h)
+      w.key.emplace_back(Eigen::Map<const RowMatrixXf>(key[h].contiguous().data_ptr<float>(),
+                                                       key.size(1), key.size(2)));
+    w.out = layer("cross_attention.out");
+    w.trunk[0] = layer("trunk.l0");
+    w.trunk[1] = layer("trunk.l1");
+    w.mean = layer("mean_head");
+    fast = std::move(w);
+    fast_version = version;
+  }
 };
 
 NetworkPolicy::NetworkPolicy(const NetworkConfig& config, std::uint64_t seed)
@@ -123,12 +194,21 @@ void NetworkPolicy::reset(std::span<const int>) {}  // feed-forward: no state
 
 nets::ActorCriticImpl& NetworkPolicy::module() const { return *impl_->net; }
 
+void NetworkPolicy::set_fast_path(bool enabled) { impl_->fast_enabled = enabled; }
+
 NetworkStats NetworkPolicy::stats() const { return nets::count_network(impl_->net); }
 
 PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngine* rng,
                                 ActionBatch* out) {
   const PolicyInputs in = inputs();
   try {
+    if (mode == ActMode::kMean && obs.batch == 1 && impl_->fast_applies(config_.kind)) {
+      obs.validate(in.fields, in.num_tokens);
+      impl_->refresh_fast();
+      out->actions.resize({1, kNumActions});
+      unipoint_fast_forward(impl_->fast, obs, 0, out->actions.data.data());
+      return check_actions(out->actions, obs.batch, kNumActions, name());
+    }
     torch::InferenceMode guard;
     const nets::ActorOutput a = impl_->net->actor(nets::to_torch(obs, in.fields, in.num_tokens));
     out->actions = to_float_tensor(a.mean);

@@ -55,6 +55,35 @@ TEST(Networks, EveryKindMapsABatchToMeansLogStdsAndValues) {
   }
 }
 
+TEST(Networks, BatchOneEigenForwardMatchesTheTorchModule) {
+  for (NetworkKind kind : {NetworkKind::kUniPoint, NetworkKind::kUniPointVoxel005}) {
+    NetworkConfig config;
+    config.kind = kind;
+    NetworkPolicy policy(config, 13);
+    const int n = policy.inputs().num_tokens;
+    for (const int valid : {n, n / 3, 0}) {
+      const Observation obs = random_observation(1, n, valid, 100 + valid);
+      policy.set_fast_path(false);
+      const std::vector<float> torch_out = mean_actions(policy, obs);
+      policy.set_fast_path(true);
+      const std::vector<float> fast_out = mean_actions(policy, obs);
+      ASSERT_EQ(fast_out.size(), torch_out.size());
+      for (std::size_t i = 0; i < fast_out.size(); ++i)
+        EXPECT_NEAR(fast_out[i], torch_out[i], 2e-5) << network_kind_info(kind).name << " " << i;
+    }
+    // weights changed in place (an optimizer step) are picked up
+    const Observation obs = random_observation(1, n, n / 2, 1);
+    const std::vector<float> before = mean_actions(policy, obs);
+    {
+      torch::NoGradGuard no_grad;
+      for (auto& p : policy.module().named_parameters())
+        if (p.key() == "mean_head.bias") p.value().add_(0.25);
+    }
+    const std::vector<float> after = mean_actions(policy, obs);
+    for (std::size_t i = 0; i < after.size(); ++i) EXPECT_NEAR(after[i], before[i] + 0.25f, 1e-5);
+  }
+}
+
 TEST(Networks, WrongObservationShapeIsAnErrorResultNamingTheField) {
   NetworkPolicy policy({}, 1);
   Observation obs = random_observation(2, 300, 100, 1);
@@ -70,10 +99,11 @@ TEST(Networks, MaskedTokensDoNotChangeTheOutput) {
     NetworkConfig config;
     config.kind = kind;
     NetworkPolicy policy(config, 7);
-    Observation obs = random_observation(2, kNumTokens, 150, 11);
+    for (const int batch : {2, 1}) {
+    Observation obs = random_observation(batch, kNumTokens, 150, 11);
     const std::vector<float> before = mean_actions(policy, obs);
     // scramble every padded token, NaN included
-    for (int b = 0; b < 2; ++b)
+    for (int b = 0; b < batch; ++b)
       for (int n = 150; n < kNumTokens; ++n)
         for (int c = 0; c < kTokenDim; ++c)
           obs.tokens.data[(b * kNumTokens + n) * kTokenDim + c] =
@@ -82,6 +112,7 @@ TEST(Networks, MaskedTokensDoNotChangeTheOutput) {
     // whereas moving one valid token does change it (the test can fail)
     obs.tokens.data[0] += 0.5f;
     EXPECT_NE(mean_actions(policy, obs), before) << network_kind_info(kind).name;
+    }
   }
 }
 
