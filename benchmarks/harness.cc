@@ -218,7 +218,7 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
     std::vector<EpisodeRecord> all;
     for (const auto& [k, r] : done) all.push_back(r);
     write_result_tables(options.out_dir, all);
-    write_report(options.out_dir, protocol.name, protocol.description, all);
+    write_report(options.out_dir, protocol.name, protocol.description, protocol.methods, all);
     write_manifest(options.out_dir, protocol, fingerprint, options.threads, result.wall_s,
                    all.size());
   }
@@ -249,7 +249,7 @@ std::size_t merge_runs(const std::vector<fs::path>& run_dirs, const fs::path& ou
   for (const auto& [k, r] : merged) all.push_back(r);
   write_episodes_csv(out_dir / "episodes.csv", all);
   write_result_tables(out_dir, all);
-  write_report(out_dir, "merged", "merged from " + std::to_string(files) + " shard files", all);
+  write_report(out_dir, "merged", "merged from " + std::to_string(files) + " shard files", {}, all);
   return all.size();
 }
 

@@ -17,6 +17,7 @@
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 #include "core/version.h"
+#include "policies/network_kind.h"
 
 namespace unipoint {
 namespace {
@@ -45,6 +46,7 @@ std::string machine_description() {
 }
 
 std::string format_report(const std::string& protocol_name, const std::string& description,
+                          const std::vector<MethodSpec>& methods,
                           const std::vector<EpisodeRecord>& records) {
   std::ostringstream md;
   md << "# UniPoint Bench: protocol `" << protocol_name << "`\n\n";
@@ -55,6 +57,21 @@ std::string format_report(const std::string& protocol_name, const std::string& d
         "and counted apart. Intervals are Wilson 95%. The paper's figures (its Table of "
         "simulation success, n = 5,000 per cell) stand beside ours for comparison only; our "
         "policies were trained as their training cards say, which is not the paper's budget.\n\n";
+
+  if (!methods.empty()) {
+    md << "## Policies\n\n";
+    for (const MethodSpec& m : methods) {
+      md << "- `" << m.name << "`: `" << m.spec << "`";
+      if (is_network_kind_name(m.spec)) {
+        md << " — **untrained**: a built-in network with freshly initialized weights (seed = "
+              "training seed + 1). Its numbers test the harness, not the method.";
+      } else {
+        md << " — see `manifest.json` and the checkpoint's training card for how it was trained.";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  }
 
   // success per method and terrain at each method's hardest level, nominal condition
   std::map<std::string, std::map<std::string, std::pair<std::size_t, std::size_t>>> cells;
@@ -99,8 +116,9 @@ std::string format_report(const std::string& protocol_name, const std::string& d
 }
 
 void write_report(const std::filesystem::path& dir, const std::string& protocol_name,
-                  const std::string& description, const std::vector<EpisodeRecord>& records) {
-  write_file_atomic(dir / "report.md", format_report(protocol_name, description, records));
+                  const std::string& description, const std::vector<MethodSpec>& methods,
+                  const std::vector<EpisodeRecord>& records) {
+  write_file_atomic(dir / "report.md", format_report(protocol_name, description, methods, records));
 }
 
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,

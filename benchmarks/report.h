@@ -12,10 +12,13 @@
 namespace unipoint {
 
 // Markdown text of the report.
+// `methods` says where each method's policy came from (empty when unknown, e.g. after a merge).
 std::string format_report(const std::string& protocol_name, const std::string& description,
+                          const std::vector<MethodSpec>& methods,
                           const std::vector<EpisodeRecord>& records);
 void write_report(const std::filesystem::path& dir, const std::string& protocol_name,
-                  const std::string& description, const std::vector<EpisodeRecord>& records);
+                  const std::string& description, const std::vector<MethodSpec>& methods,
+                  const std::vector<EpisodeRecord>& records);
 
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
