@@ -11,7 +11,7 @@ add_custom_target(unipoint_git_commit
   COMMENT "Recording the git commit")
 
 unipoint_library(unipoint_core
-  SOURCES atomic_file.cc config_yaml.cc progress.cc random_stream.cc version.cc
+  SOURCES atomic_file.cc config_yaml.cc progress.cc random_stream.cc thread_pool.cc version.cc
   PUBLIC_DEPS yaml-cpp Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS unipoint::bullet unipoint::embree)
 target_include_directories(unipoint_core PRIVATE ${PROJECT_BINARY_DIR}/generated)

@@ -1,0 +1,70 @@
+#pragma once
+// N environments stepped together over a thread pool: batched actions in, batched observations,
+// rewards and dones out, automatic reset of finished environments, and the paper's terrain
+// curriculum across them. Environment i walks terrain type i mod 8 (the curriculum's columns) and
+// its k-th episode draws every random number from streams keyed (run seed, i, k), so results are
+// identical for any thread count.
+
+#include <memory>
+#include <vector>
+
+#include "core/thread_pool.h"
+#include "engine/env.h"
+#include "terrains/curriculum.h"
+#include "terrains/terrain_grid.h"
+
+namespace unipoint {
+
+struct VecEnvConfig {
+  int num_envs = 16;
+  int threads = 1;
+  std::uint64_t run_seed = 0;
+  EnvConfig env;
+  CurriculumConfig curriculum;
+  ObsFieldMask fields = 0;  // what write_observations fills (the policy's and critic's inputs)
+};
+
+// What happened to each environment in one step.
+struct VecStepResult {
+  std::vector<float> reward;                   // (N) total reward of the step
+  std::vector<std::uint8_t> done;              // (N) episode ended (and the env was reset)
+  std::vector<std::uint8_t> timeout;           // (N) ended by the time limit (for bootstrapping)
+  std::vector<Termination> termination;        // (N)
+  std::vector<std::array<double, kNumRewardTerms>> reward_terms;  // (N) weighted, per term
+};
+
+class VecEnv {
+ public:
+  VecEnv(std::shared_ptr<const RobotAsset> robot, std::shared_ptr<const TerrainGrid> grid,
+         const VecEnvConfig& config);
+
+  int num_envs() const { return static_cast<int>(envs_.size()); }
+  // Starts episode 0 of every environment.
+  void reset_all();
+  // actions: N x 23 floats, row-major. Finished environments are reset before returning, so the
+  // next observation of a done environment is the first of its new episode.
+  const VecStepResult& step(const std::vector<float>& actions);
+  // Fills `obs` (allocated here for N environments and config.fields).
+  void write_observations(Observation* obs);
+
+  const Env& env(int i) const { return *envs_.at(static_cast<std::size_t>(i)); }
+  const TerrainCurriculum& curriculum() const { return curriculum_; }
+  std::uint64_t episodes_started(int i) const { return episode_.at(static_cast<std::size_t>(i)); }
+  // Episode sums of the most recently finished episode of environment i (empty until one ends).
+  const EpisodeStats& last_episode(int i) const { return last_stats_.at(static_cast<std::size_t>(i)); }
+
+ private:
+  void start_episode(std::size_t i);
+
+  VecEnvConfig config_;
+  std::shared_ptr<const RobotAsset> robot_;
+  std::shared_ptr<const TerrainGrid> grid_;
+  ThreadPool pool_;
+  std::vector<std::unique_ptr<Env>> envs_;
+  std::vector<std::uint64_t> episode_;
+  std::vector<EpisodeStats> last_stats_;
+  TerrainCurriculum curriculum_;
+  VecStepResult result_;
+};
+
+}  // namespace unipoint

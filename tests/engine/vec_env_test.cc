@@ -1,0 +1,86 @@
+#include "engine/vec_env.h"
+
+#include <gtest/gtest.h>
+
+namespace unipoint {
+namespace {
+
+struct Rollout {
+  std::vector<float> rewards;
+  std::vector<std::uint8_t> dones;
+  std::vector<float> last_obs;
+  std::vector<int> levels;
+};
+
+Rollout roll(int threads, int steps) {
+  static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
+  VecEnvConfig cfg;
+  cfg.num_envs = 4;
+  cfg.threads = threads;
+  cfg.run_seed = 42;
+  cfg.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+               field_bit(ObsField::kPrivileged) | field_bit(ObsField::kHeightMap);
+  cfg.curriculum.max_initial_level = 3;
+  VecEnv venv(robot, grid, cfg);
+  venv.reset_all();
+  auto rng = make_stream(9, 0, 0, StreamPurpose::kGeneric);
+  Rollout out;
+  std::vector<float> actions(4 * kNumActions);
+  Observation obs;
+  for (int s = 0; s < steps; ++s) {
+    for (float& a : actions) a = static_cast<float>(normal(rng, 0.0, 1.0));
+    const VecStepResult& r = venv.step(actions);
+    out.rewards.insert(out.rewards.end(), r.reward.begin(), r.reward.end());
+    out.dones.insert(out.dones.end(), r.done.begin(), r.done.end());
+  }
+  venv.write_observations(&obs);
+  out.last_obs = obs.proprio_history.data;
+  out.last_obs.insert(out.last_obs.end(), obs.privileged.data.begin(), obs.privileged.data.end());
+  for (int i = 0; i < 4; ++i) out.levels.push_back(venv.curriculum().level(i));
+  return out;
+}
+
+TEST(VecEnv, OneAndTwoThreadsGiveIdenticalRollouts) {
+  // random actions make the robots fall: episodes end and auto-reset inside the window
+  const Rollout a = roll(1, 120), b = roll(2, 120);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.dones, b.dones);
+  EXPECT_EQ(a.last_obs, b.last_obs);
+  EXPECT_EQ(a.levels, b.levels);
+  int dones = 0;
+  for (auto d : a.dones) dones += d;
+  EXPECT_GT(dones, 0) << "the test must cover automatic resets";
+}
+
+TEST(VecEnv, EnvironmentsWalkTheirTerrainColumnAndResetOnDone) {
+  static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
+  VecEnvConfig cfg;
+  cfg.num_envs = 9;
+  VecEnv venv(robot, grid, cfg);
+  venv.reset_all();
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_EQ(venv.env(i).terrain().meta.terrain_flag, i % 8);
+    EXPECT_EQ(venv.episodes_started(i), 1u);
+  }
+  // a deep squat: every environment falls, is reset, and starts episode 2
+  std::vector<float> squat(9 * kNumActions, 0.0f);
+  for (int i = 0; i < 9; ++i) {
+    squat[static_cast<std::size_t>(i * kNumActions + 3)] = 10.0f;
+    squat[static_cast<std::size_t>(i * kNumActions + 9)] = 10.0f;
+  }
+  std::vector<int> done_count(9, 0);
+  for (int s = 0; s < 100; ++s) {
+    const VecStepResult& r = venv.step(squat);
+    for (int i = 0; i < 9; ++i) done_count[static_cast<std::size_t>(i)] += r.done[static_cast<std::size_t>(i)];
+  }
+  for (int i = 0; i < 9; ++i) {
+    EXPECT_GE(done_count[static_cast<std::size_t>(i)], 1) << "env " << i;
+    EXPECT_EQ(venv.episodes_started(i), 1u + static_cast<std::uint64_t>(done_count[static_cast<std::size_t>(i)]));
+    EXPECT_GT(venv.last_episode(i).steps, 0);
+  }
+}
+
+}  // namespace
+}  // namespace unipoint
