@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "tests/robots/robot_test_util.h"
@@ -23,10 +22,10 @@ double urdf_mass_sum(const std::filesystem::path& path) {
   std::stringstream s;
   s << in.rdbuf();
   const std::string text = s.str();
-  const std::regex mass_re("<mass value=\"([^\"]+)\"");
+  const std::string key = "<mass value=\"";
   double sum = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), mass_re); it != std::sregex_iterator(); ++it)
-    sum += std::stod((*it)[1]);
+  for (auto pos = text.find(key); pos != std::string::npos; pos = text.find(key, pos + 1))
+    sum += std::stod(text.substr(pos + key.size()));
   return sum;
 }
 
@@ -52,17 +51,21 @@ TEST(Dr02Model, ThirtyOneDofTwentyThreeDrivenEightLocked) {
   EXPECT_EQ(revolute, 31);
   EXPECT_EQ(a.num_actions(), 23);
   EXPECT_EQ(a.locked_dofs.size(), 8u);
-  auto count = [&](const std::vector<JointEntry>& list, const std::string& pattern) {
-    const std::regex re(pattern);
+  // joints whose name contains any of `words`
+  auto count = [&](const std::vector<JointEntry>& list, std::initializer_list<const char*> words) {
     int n = 0;
-    for (const JointEntry& j : list) n += std::regex_search(j.name, re);
+    for (const JointEntry& j : list) {
+      bool hit = false;
+      for (const char* w : words) hit = hit || j.name.find(w) != std::string::npos;
+      n += hit;
+    }
     return n;
   };
-  EXPECT_EQ(count(a.config.driven_joints, "hip|knee|ankle"), 12);
-  EXPECT_EQ(count(a.config.driven_joints, "waist"), 3);
-  EXPECT_EQ(count(a.config.driven_joints, "shoulder|elbow"), 8);
-  EXPECT_EQ(count(a.config.locked_joints, "wrist"), 6);
-  EXPECT_EQ(count(a.config.locked_joints, "head"), 2);
+  EXPECT_EQ(count(a.config.driven_joints, {"hip", "knee", "ankle"}), 12);
+  EXPECT_EQ(count(a.config.driven_joints, {"waist"}), 3);
+  EXPECT_EQ(count(a.config.driven_joints, {"shoulder", "elbow"}), 8);
+  EXPECT_EQ(count(a.config.locked_joints, {"wrist"}), 6);
+  EXPECT_EQ(count(a.config.locked_joints, {"head"}), 2);
   EXPECT_DOUBLE_EQ(a.config.action_scale, 0.25);
 }
 
