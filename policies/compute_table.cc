@@ -151,12 +151,13 @@ void add_paper_values(const std::filesystem::path& paper_csv, std::vector<Comput
 
 std::string compute_table_csv(const std::vector<ComputeRow>& rows) {
   std::ostringstream out;
-  out << "representation,network,params_m,mflops,latency_ms,latency_std_ms,latency_p99_ms,runs,"
+  out << "representation,network,params_m,mflops,latency_ms,latency_std_ms,latency_p99_ms,latency_min_ms,runs,"
          "paper_params_m,paper_mflops,paper_latency_ms,paper_latency_std_ms,note\n";
   for (const ComputeRow& r : rows) {
     out << r.representation << ',' << r.network << ',' << fmt(r.params_m, 3) << ','
         << fmt(r.mflops, 2) << ',' << fmt(r.latency.mean_ms, 4) << ',' << fmt(r.latency.std_ms, 4)
-        << ',' << fmt(r.latency.p99_ms, 4) << ',' << r.latency.runs << ','
+        << ',' << fmt(r.latency.p99_ms, 4) << ',' << fmt(r.latency.min_ms, 4) << ','
+        << r.latency.runs << ','
         << fmt(r.paper_params_m, 2) << ',' << fmt(r.paper_mflops, 1) << ','
         << fmt(r.paper_latency_ms, 2) << ',' << fmt(r.paper_latency_std_ms, 2) << ',' << r.note
         << '\n';

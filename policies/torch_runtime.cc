@@ -4,7 +4,10 @@
 #include <ATen/Version.h>
 #include <torch/version.h>
 
+#include <dlfcn.h>
 #include <malloc.h>
+
+#include <cstring>
 
 #include <filesystem>
 #include <fstream>
@@ -43,7 +46,19 @@ TorchRuntimeInfo torch_runtime_info() {
   return info;
 }
 
-void set_torch_threads(int threads) { at::set_num_threads(threads); }
+void set_torch_threads(int threads) {
+  at::set_num_threads(threads);
+  // Debian's libtorch calls BLAS through the generic libblas.so.3 and so never tells OpenBLAS how
+  // many threads to use: it keeps its own pool of one thread per core, and at batch 1 on a busy
+  // machine the hand-offs to that pool cost more wall time than the products (measured: 10.6 ms
+  // wall for 0.38 ms CPU per blind forward). Set it here when OpenBLAS is what got loaded.
+  using SetThreads = void (*)(int);
+  if (void* fn = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
+    SetThreads set;
+    std::memcpy(&set, &fn, sizeof set);
+    set(threads);
+  }
+}
 
 void configure_torch_for_latency(int threads) {
   set_torch_threads(threads);

@@ -92,7 +92,7 @@ const CommandRegistrar reg(60, "perf compute", [](CLI::App& app) {
     write_file_atomic(opt->out, compute_table_csv(rows));
     std::cout << std::left << std::setw(32) << "representation" << std::right << std::setw(9)
               << "params_M" << std::setw(9) << "MFLOPs" << std::setw(16) << "latency_ms"
-              << std::setw(9) << "p99_ms" << std::setw(22) << "paper (M, MFLOPs, ms)\n";
+              << std::setw(9) << "p99_ms" << std::setw(9) << "min_ms" << "   paper (M, MFLOPs, ms)\n";
     const ComputeRow* unipoint = nullptr;
     const ComputeRow* depth = nullptr;
     for (const ComputeRow& r : rows) {
@@ -106,7 +106,7 @@ const CommandRegistrar reg(60, "perf compute", [](CLI::App& app) {
                 << std::setprecision(3) << std::setw(9) << (r.params_m ? *r.params_m : 0.0)
                 << std::setprecision(2) << std::setw(9) << (r.mflops ? *r.mflops : 0.0)
                 << std::setw(16) << lat.str() << std::setprecision(3) << std::setw(9)
-                << r.latency.p99_ms << "   " << paper.str() << "\n";
+                << r.latency.p99_ms << std::setw(9) << r.latency.min_ms << "   " << paper.str() << "\n";
     }
     if (unipoint && depth)
       std::cout << "latency unipoint / depth_cnn = " << std::setprecision(3)
