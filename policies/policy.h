@@ -45,6 +45,7 @@ struct PolicyInputs {
   int num_tokens = kNumTokens;
 };
 
+// Not thread-safe: open one Policy per worker thread (the harness's one EpisodeRunner per worker).
 class Policy {
  public:
   virtual ~Policy() = default;
