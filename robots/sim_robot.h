@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "robots/robot_model.h"
@@ -50,6 +51,9 @@ class SimRobot {
 
   const RobotModel& model() const { return *model_; }
   int num_dofs() const { return model_->num_dofs(); }
+
+  // The dof of a moving URDF joint by name (throws naming it when absent or fixed).
+  int dof(std::string_view joint_name) const { return model_->dof_of(joint_name, "SimRobot"); }
 
   // joint state (rad, rad/s)
   double joint_position(int dof) const;

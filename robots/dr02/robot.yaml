@@ -10,7 +10,9 @@ self_collision: true
 # kp, kd: the PD gains; armature: reflected rotor inertia added about the joint axis, which keeps
 # the explicit PD stable at 5 ms (kd dt / I_eff well below 2 on the light distal links);
 # torque_speed: peak torque up to knee_speed, then linear to zero at max_speed (peak_torque must
-# not exceed the URDF effort limit).
+# not exceed the URDF effort limit). The leg pitch gains are stiff so that the robot stands under
+# PD alone (2 kp_ankle > m g h_CoM ~ 625 N m/rad); kd is capped by the explicit 5 ms step (knee
+# kd 36 already blows up; 24 x 1.2 DR stays stable). See robots/README.md.
 actuator_types:
   hip_pitch:   {kp: 400, kd: 16, armature: 0.05,  torque_speed: {peak_torque: 250, knee_speed: 7, max_speed: 12}}
   hip_roll:    {kp: 300, kd: 6,   armature: 0.05,  torque_speed: {peak_torque: 200, knee_speed: 7, max_speed: 12}}

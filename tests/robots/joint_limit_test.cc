@@ -19,7 +19,8 @@ TEST(JointLimits, ElbowStopsAtItsLimit) {
     SimRobot robot(asset.model, world.world(), o);
     const int action = 18;  // left_elbow_joint, limits [-2.5, 0.25]
     ASSERT_EQ(asset.config.driven_joints[action].name, "left_elbow_joint");
-    const int dof = asset.driven_dofs[action];
+    const int dof = robot.dof("left_elbow_joint");
+    ASSERT_EQ(dof, asset.driven_dofs[action]);
     const double upper = asset.model->dof_joint(dof).upper;
     Eigen::VectorXd target = asset.default_action_q;
     target[action] = upper + 1.0;
