@@ -2,10 +2,10 @@
 # commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # unipoint_benchmarks: protocols, the evaluation harness, episodes.csv, tables and reports.
 unipoint_library(unipoint_benchmarks
-  SOURCES env_runner.cc episode.cc episodes_csv.cc harness.cc paper_reference.cc protocol.cc
-          report.cc result_tables.cc success_stats.cc
+  SOURCES env_perf.cc env_runner.cc episode.cc episodes_csv.cc harness.cc paper_reference.cc
+          peers/mujoco_robot.cc protocol.cc report.cc result_tables.cc success_stats.cc
   PUBLIC_DEPS unipoint_core unipoint_engine unipoint_policies unipoint_sensors unipoint_terrains
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json unipoint::mujoco)
 target_compile_definitions(unipoint_benchmarks PRIVATE
   UNIPOINT_PROTOCOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocols"
   UNIPOINT_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
