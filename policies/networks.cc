@@ -161,8 +161,10 @@ CrossAttentionImpl::CrossAttentionImpl(std::int64_t state_dim, std::int64_t poin
     : heads_(heads), point_dim_(point_dim) {
   query = register_module("query", torch::nn::Linear(state_dim, heads * point_dim));
   const double bound = 1.0 / std::sqrt(static_cast<double>(point_dim));
+  // uniform in [-bound, bound) as torch's Linear init (rand, not uniform_: GCC 12 at -O1 warns
+  // falsely inside uniform_'s optional<Generator>)
   key_weight = register_parameter(
-      "key_weight", torch::empty({heads, point_dim, point_dim}).uniform_(-bound, bound));
+      "key_weight", (torch::rand({heads, point_dim, point_dim}) * 2.0 - 1.0) * bound);
   out = register_module("out", torch::nn::Linear(heads * point_dim, state_dim));
 }
 
