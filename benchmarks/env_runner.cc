@@ -40,6 +40,10 @@ EpisodeRecord EnvEpisodeRunner::run(const EpisodeSpec& spec) {
   const EpisodeKey& k = spec.key;
   Policy& policy = policy_for(k.method, k.seed);
   const TerrainTile& tile = shared_->grid->tile(parse_terrain_type(k.terrain), k.level);
+  const auto cond = shared_->conditions.find(k.condition);
+  env_.set_degradation(cond != shared_->conditions.end() && cond->second.degradation_set
+                           ? cond->second.degradation
+                           : shared_->env.sensors.degradation);
   env_.reset(tile, spec.episode_seed, Eigen::Vector3d(spec.command_vx_mps, 0.0, 0.0));
   const int env_id = 0;
   policy.reset(std::span<const int>(&env_id, 1));
@@ -86,12 +90,17 @@ std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& pr
   shared->env = env;
   shared->env.end_at_goal = true;
   shared->run_seed = protocol.run_seed;
+  for (const EvalCondition& c : protocol.conditions) shared->conditions[c.name] = c;
+  const ObsFieldMask sensor_fields = field_bit(ObsField::kTokens) | field_bit(ObsField::kDepth);
   for (const MethodSpec& m : protocol.methods) {
     shared->method_specs[m.name] = m.spec;
     // open once per seed now: a missing file or an unknown name fails before any episode
     for (int seed = 0; seed < protocol.training_seeds; ++seed) {
       try {
-        open_policy(policy_spec_for_seed(m.spec, seed), static_cast<std::uint64_t>(seed) + 1);
+        const auto policy =
+            open_policy(policy_spec_for_seed(m.spec, seed), static_cast<std::uint64_t>(seed) + 1);
+        // the sensors run only when some method reads what they make
+        if (policy->inputs().fields & sensor_fields) shared->env.simulate_sensors = true;
       } catch (const std::exception& e) {
         throw std::runtime_error("method '" + m.name + "' (seed " + std::to_string(seed) +
                                  "): " + e.what());

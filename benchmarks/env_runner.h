@@ -20,6 +20,7 @@ struct EnvRunnerShared {
   EnvConfig env;                             // evaluation: end_at_goal on
   std::uint64_t run_seed = 0;
   std::map<std::string, std::string> method_specs;  // method name -> policy spec
+  std::map<std::string, EvalCondition> conditions;  // condition name -> its degradation
 };
 
 // The policy spec of a method for one training seed: "{seed}" in the spec is replaced by the

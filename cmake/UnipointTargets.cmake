@@ -7,6 +7,9 @@ if(UNIPOINT_SANITIZE)
   set(UNIPOINT_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
   add_compile_options(${UNIPOINT_SANITIZE_FLAGS})
+  # GCC documents that -fsanitize=address makes -Wmaybe-uninitialized report false positives;
+  # they fire inside libtorch's headers here, so that one warning stays a warning under ASan
+  list(APPEND UNIPOINT_WARNING_FLAGS -Wno-error=maybe-uninitialized)
   add_link_options(${UNIPOINT_SANITIZE_FLAGS})
 endif()
 

@@ -52,6 +52,27 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
     X.translation() = lowest->X_LS.translation() - Eigen::Vector3d(0, 0, 0.5 * lowest->box_size.z());
     X_body_sole_.push_back(X);
   }
+  if (config_.simulate_sensors) {
+    const auto link_of = [&](const std::string& name) {
+      const auto& frames = robot_->config.sensor_frames;
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        if (frames[i] == name) return robot_->sensor_frame_links[i];
+      }
+      throw std::runtime_error(robot_->config.source.string() + ": sensor_frames: expected a '" +
+                               name + "' frame for the simulated sensors");
+    };
+    lidar_link_ = link_of("jt128");
+    front_link_ = link_of("d435i_front");
+    rear_link_ = link_of("d435i_rear");
+    torso_B_ = BoxB{robot_->config.torso_box_min_B.cast<float>(),
+                    robot_->config.torso_box_max_B.cast<float>()};
+    rig_ = std::make_unique<SensorRig>(config_.sensors);
+  }
+}
+
+void Env::set_degradation(const DegradationConfig& d) {
+  config_.sensors.degradation = d;
+  if (rig_) rig_->set_degradation(d);
 }
 
 Env::~Env() {
@@ -158,6 +179,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   Eigen::VectorXf frame;
   compute_proprio_frame(&frame);
   proprio_history_.assign(kProprioHistory, frame);
+  if (rig_) rig_->reset(run_seed_, static_cast<std::uint64_t>(env_index_), episode);
 }
 
 void Env::capture_state() {
@@ -214,7 +236,7 @@ void Env::physics_substep() {
     }
   }
 
-  // sole kinematics by finite differences over the substep
+  // sole kinematics by finite differences over the substep (and the sensors, after capture)
   const std::vector<Eigen::Isometry3d> prev_feet = [&] {
     std::vector<Eigen::Isometry3d> x;
     for (const auto& f : state_.feet) x.push_back(f.X_WF);
@@ -228,6 +250,14 @@ void Env::physics_substep() {
     state_.feet[f].acceleration_mps2 = std::max(state_.feet[f].acceleration_mps2, acc);
     state_.feet[f].velocity_W = v;
     prev_sole_velocity_W_[f] = v;
+  }
+  if (rig_) {
+    const double t1 = static_cast<double>(substep_) * config_.physics_dt_s;
+    const RobotModel& m = *robot_->model;
+    rig_->on_substep(t1 - config_.physics_dt_s, t1, *tile_.embree, state_.X_WB,
+                     m.link_pose(state_.X_W_bodies, lidar_link_),
+                     m.link_pose(state_.X_W_bodies, front_link_),
+                     m.link_pose(state_.X_W_bodies, rear_link_));
   }
 }
 
@@ -263,6 +293,8 @@ StepResult Env::step(const Eigen::VectorXd& action) {
     state_.feet[f].contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
     state_.feet[f].normal_force_n = contact_force_sum_[f] / config_.substeps;
   }
+
+  if (rig_) rig_->end_control_step(torso_B_);
 
   // observation history
   Eigen::VectorXf frame;
@@ -407,11 +439,32 @@ void Env::compute_proprio_frame(Eigen::VectorXf* frame) {
 
 void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) const {
   const RobotAsset& a = *robot_;
-  if (fields & (field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask) |
-                field_bit(ObsField::kDepth))) {
+  const ObsFieldMask sensor_fields = field_bit(ObsField::kTokens) |
+                                     field_bit(ObsField::kTokenMask) | field_bit(ObsField::kDepth);
+  if ((fields & sensor_fields) && !rig_) {
     throw std::runtime_error(
-        "Env: point tokens and depth images need the sensor pipeline, which this Env does not "
-        "run yet (issues 6 and 7); use a policy that reads proprioception or the height map");
+        "Env: point tokens and depth images need simulate_sensors: true in the environment config");
+  }
+  if (fields & (field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask))) {
+    if (obs->tokens.row_size() != static_cast<std::int64_t>(rig_->config().pipeline.token_count()) * kTokenDim) {
+      throw std::runtime_error("Env: the policy expects " + obs->tokens.shape_string() +
+                               " tokens but the point pipeline makes " +
+                               std::to_string(rig_->config().pipeline.token_count()));
+    }
+    rig_->write_tokens(obs->tokens.row(row).data(), obs->token_mask.row(row).data());
+  }
+  if (fields & field_bit(ObsField::kDepth)) {
+    auto r = obs->depth.row(row);
+    const std::size_t per_image = static_cast<std::size_t>(kDepthHeight * kDepthWidth);
+    for (int c = 0; c < kDepthCameras; ++c) {
+      const DepthImage& img = rig_->depth(c);
+      for (std::size_t k = 0; k < per_image; ++k) {
+        // invalid (0) and beyond the encoder's range read the maximum range (docs/observation.md)
+        const float d = (img.depth_m.size() == per_image) ? img.depth_m[k] : 0.0f;
+        r[static_cast<std::size_t>(c) * per_image + k] =
+            (d <= 0.0f || d > kDepthMaxRange) ? kDepthMaxRange : d;
+      }
+    }
   }
   if (fields & field_bit(ObsField::kProprioHistory)) {
     auto r = obs->proprio_history.row(row);

@@ -77,6 +77,10 @@ class Env {
   double progress_m() const { return state_.X_WB.translation().x() - stats_.start_x; }
   // The action delay of this episode, in physics substeps.
   int action_delay_substeps() const { return delay_.delay_substeps(); }
+  // The sensors (null unless config.simulate_sensors).
+  const SensorRig* sensors() const { return rig_.get(); }
+  // Test-time degradation for the following episodes (the benchmark's conditions).
+  void set_degradation(const DegradationConfig& d);
 
  private:
   void physics_substep();
@@ -113,6 +117,10 @@ class Env {
   std::vector<Eigen::VectorXf> proprio_history_;  // kProprioHistory frames, oldest first
   double illegal_contact_s_ = 0.0;
   EpisodeStats stats_;
+
+  std::unique_ptr<SensorRig> rig_;
+  int lidar_link_ = -1, front_link_ = -1, rear_link_ = -1;  // URDF links of the sensor mounts
+  BoxB torso_B_;
 
   // sole frames of the feet in their bodies (lowest box collider's bottom face centre)
   std::vector<Eigen::Isometry3d> X_body_sole_;

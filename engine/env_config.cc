@@ -55,6 +55,17 @@ EnvConfig read_env_config(const ConfigNode& node) {
   if (auto n = r.child("rewards")) c.rewards = read_reward_params(*n);
   if (auto n = r.child("termination")) c.termination = read_termination_params(*n);
   r.read("end_at_goal", &c.end_at_goal);
+  r.read("simulate_sensors", &c.simulate_sensors);
+  if (auto n = r.child("sensors")) {
+    MapReader sr(*n);
+    sr.read("lidar", &c.sensors.lidar);
+    sr.read("cameras", &c.sensors.cameras);
+    if (auto j = sr.child("jt128")) c.sensors.jt128 = read_jt128_config(*j);
+    if (auto d = sr.child("d435i")) c.sensors.d435i = read_d435i_config(*d);
+    if (auto d = sr.child("degradation")) c.sensors.degradation = read_degradation_config(*d);
+    if (auto pp = sr.child("point_pipeline")) c.sensors.pipeline = read_point_pipeline_config(*pp);
+    sr.finish();
+  }
   r.finish();
   if (!(c.physics_dt_s > 0 && c.physics_dt_s <= 0.01)) {
     node.find("physics_dt_s")->fail("expected a physics step in (0, 0.01] s");

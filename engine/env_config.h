@@ -6,6 +6,7 @@
 
 #include "core/config_yaml.h"
 #include "engine/rewards.h"
+#include "engine/sensor_rig.h"
 #include "engine/termination.h"
 #include "robots/domain_randomization.h"
 
@@ -44,6 +45,10 @@ struct EnvConfig {
   RewardParams rewards;
   TerminationParams termination;
   bool end_at_goal = false;  // evaluation ends an episode at the goal line
+  // the LiDAR, cameras and point pipeline cost more than the physics: run them only for
+  // policies that read tokens or depth images
+  bool simulate_sensors = false;
+  SensorRigConfig sensors;
 
   double control_dt_s() const { return physics_dt_s * substeps; }
 };

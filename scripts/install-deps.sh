@@ -18,8 +18,8 @@ sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 
 packages=(
-  # toolchain
-  build-essential cmake ninja-build pkg-config git ca-certificates
+  # toolchain; python3 runs the process plug-in example and its tests
+  build-essential cmake ninja-build pkg-config git ca-certificates python3
   # physics, math, geometry
   libbullet-dev libeigen3-dev libassimp-dev libembree-dev
   # robot description
