@@ -1,5 +1,3 @@
-# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
-# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # unipoint_benchmarks: protocols, the evaluation harness, episodes.csv, tables and reports.
 unipoint_library(unipoint_benchmarks
   SOURCES env_perf.cc env_runner.cc episode.cc episodes_csv.cc harness.cc paper_reference.cc

@@ -1,5 +1,3 @@
-# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
-# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # unipoint_engine: see DESIGN.md. Started with the observation spec (engine/observation.h), which
 # policies/ reads; the environment, stepping and rendering sources join it with their issue.
 unipoint_library(unipoint_engine

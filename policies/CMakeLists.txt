@@ -1,5 +1,3 @@
-# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
-# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # unipoint_policies: the only folder that includes libtorch headers, and only in the few .cc files
 # listed under TORCH_SOURCES (each costs ~20 s to compile); every public header is torch-free.
 find_package(Torch REQUIRED)

@@ -1,5 +1,3 @@
-# ENGINEERS WORKING IN PARALLEL: read /work/main/.notes/PARALLEL_WORK.md FIRST (own build folder,
-# commit only your own paths with `git commit -- <paths>`, never `git add -A`, report by 06:30 UTC).
 # One GoogleTest executable per source folder: tests/<folder>/*_test.cc -> unipoint_<folder>_tests,
 # linked against unipoint_<folder>; tests/<folder>/<unit>_test.cc mirrors <folder>/<unit>.cc.
 # Folders join automatically once their library target and test folder exist.
