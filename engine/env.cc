@@ -150,14 +150,13 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
           ? static_cast<int>(uniform_index(obs_rng_, static_cast<std::uint64_t>(config_.obs_noise.max_delay_substeps) + 1))
           : 0;
 
-  // command
+  // command: fixed by the caller (evaluation) or drawn, and then redrawn every
+  // resample_interval_s when that is set
+  command_fixed_ = command.has_value();
   if (command) {
     command_ = *command;
   } else {
-    const CommandRanges& cr = config_.commands;
-    command_ = Eigen::Vector3d(uniform(command_rng_, cr.vx_mps.lo, cr.vx_mps.hi),
-                               uniform(command_rng_, cr.vy_mps.lo, cr.vy_mps.hi),
-                               uniform(command_rng_, cr.yaw_rate_radps.lo, cr.yaw_rate_radps.hi));
+    sample_command();
   }
 
   // bookkeeping
@@ -180,6 +179,13 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   compute_proprio_frame(&frame);
   proprio_history_.assign(kProprioHistory, frame);
   if (rig_) rig_->reset(run_seed_, static_cast<std::uint64_t>(env_index_), episode);
+}
+
+void Env::sample_command() {
+  const CommandRanges& cr = config_.commands;
+  command_ = Eigen::Vector3d(uniform(command_rng_, cr.vx_mps.lo, cr.vx_mps.hi),
+                             uniform(command_rng_, cr.vy_mps.lo, cr.vy_mps.hi),
+                             uniform(command_rng_, cr.yaw_rate_radps.lo, cr.yaw_rate_radps.hi));
 }
 
 void Env::capture_state() {
@@ -288,6 +294,12 @@ StepResult Env::step(const Eigen::VectorXd& action) {
     if (k == config_.substeps - 2) delayed_state_ = state_;
   }
   if (config_.substeps == 1) delayed_state_ = state_;
+  const double interval = config_.commands.resample_interval_s;
+  if (!command_fixed_ && interval > 0 &&
+      std::floor((state_.time_s + config_.control_dt_s()) / interval + 1e-9) >
+          std::floor(state_.time_s / interval + 1e-9)) {
+    sample_command();
+  }
   state_.time_s += config_.control_dt_s();
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     state_.feet[f].contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;

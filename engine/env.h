@@ -84,6 +84,7 @@ class Env {
 
  private:
   void physics_substep();
+  void sample_command();
   void capture_state();
   void compute_proprio_frame(Eigen::VectorXf* frame);
   RewardInputs reward_inputs(const Eigen::VectorXd& action) const;
@@ -105,6 +106,7 @@ class Env {
   RandomEngine obs_rng_;
   RandomEngine command_rng_;
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
+  bool command_fixed_ = false;
   int obs_delay_substeps_ = 0;
   long substep_ = 0;
 

@@ -116,5 +116,21 @@ TEST(Env, RandomizedDelayAndCommandComeFromTheEpisodeSeed) {
   EXPECT_EQ(*delays.rbegin(), 8);  // 0..40 ms at 5 ms substeps
 }
 
+TEST(Env, CommandsAreRedrawnMidEpisodeOnlyWhenConfigured) {
+  const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
+  EnvConfig cfg = quiet_config();
+  cfg.commands.resample_interval_s = 0.5;
+  Env env(robot(), cfg, 1, 0);
+  env.reset(tile, 3);
+  std::set<double> seen = {env.command().x()};
+  for (int i = 0; i < 60; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));  // 1.2 s
+  seen.insert(env.command().x());
+  EXPECT_EQ(seen.size(), 2u) << "a new command after 0.5 s";
+  // a fixed (evaluation) command never changes
+  env.reset(tile, 3, Eigen::Vector3d(1.0, 0.0, 0.0));
+  for (int i = 0; i < 60; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));
+  EXPECT_EQ(env.command(), Eigen::Vector3d(1.0, 0.0, 0.0));
+}
+
 }  // namespace
 }  // namespace unipoint
