@@ -13,35 +13,19 @@
 #include "policies/compute_table.h"
 #include "sensors/point_fusion.h"
 #include "sensors/point_pipeline.h"
+#include "sensors/synthetic_cloud.h"
 
 namespace unipoint::cli {
 namespace {
-
-// A terrain-like frame: a stepped floor 0.9 m below the base with vertical faces, 30% of the
-// points beyond the crop box (the shape of a crop-aware JT128 frame or a D435i frame).
-std::vector<Point> synthetic_frame(std::size_t n, PointSource source, std::uint64_t seed) {
-  auto rng = make_stream(seed, 0, 0, StreamPurpose::kGeneric);
-  std::vector<Point> pts(n);
-  for (Point& p : pts) {
-    const double far = uniform01(rng) < 0.3 ? 3.0 : 1.0;
-    const double x = uniform(rng, -1.1 * far, 1.3 * far);
-    const double y = uniform(rng, -0.7 * far, 0.7 * far);
-    const double step = std::floor((x + 1.1) / 0.3) * 0.15;
-    const double z = uniform01(rng) < 0.8 ? -0.9 + step : uniform(rng, -0.9, 0.1);
-    p.p = Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    p.source = source;
-  }
-  return pts;
-}
 
 ComputeRow point_pipeline_row(float voxel_m, int warmup, int runs) {
   PointPipelineConfig cfg;
   cfg.voxel_m = voxel_m;
   if (voxel_m < 0.075f) cfg.tokens_per_frame = 640;  // the 0.05 m network's token budget
   PointPipeline pipeline(cfg);
-  const auto lidar = synthetic_frame(10000, PointSource::kLidar, 1);
-  const auto front = synthetic_frame(6144, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_frame(6144, PointSource::kCameraRear, 3);
+  const auto lidar = synthetic_terrain_frame(10000, PointSource::kLidar, 1);
+  const auto front = synthetic_terrain_frame(6144, PointSource::kCameraFront, 2);
+  const auto rear = synthetic_terrain_frame(6144, PointSource::kCameraRear, 3);
   const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
                                     {front, Eigen::Isometry3f::Identity()},
                                     {rear, Eigen::Isometry3f::Identity()}};

@@ -9,26 +9,10 @@
 #include "core/random_stream.h"
 #include "sensors/point_fusion.h"
 #include "sensors/point_pipeline.h"
+#include "sensors/synthetic_cloud.h"
 
 namespace unipoint {
 namespace {
-
-// A terrain-like synthetic frame in a sensor frame: points on a stepped floor 0.9 m below the
-// base plus vertical faces, with `outside_fraction` of them beyond the crop box.
-std::vector<Point> synthetic_frame(std::size_t n, PointSource source, std::uint64_t seed) {
-  auto rng = make_stream(seed, 0, 0, StreamPurpose::kGeneric);
-  std::vector<Point> pts(n);
-  for (Point& p : pts) {
-    const double far = uniform01(rng) < 0.3 ? 3.0 : 1.0;  // 30% fall outside the box
-    const double x = uniform(rng, -1.1 * far, 1.3 * far);
-    const double y = uniform(rng, -0.7 * far, 0.7 * far);
-    const double step = std::floor((x + 1.1) / 0.3) * 0.15;
-    const double z = uniform01(rng) < 0.8 ? -0.9 + step : uniform(rng, -0.9, 0.1);
-    p.p = Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-    p.source = source;
-  }
-  return pts;
-}
 
 void BM_PointPipelineStep(benchmark::State& state) {
   const auto lidar_points = static_cast<std::size_t>(state.range(0));
@@ -36,9 +20,9 @@ void BM_PointPipelineStep(benchmark::State& state) {
   PointPipelineConfig cfg;
   cfg.voxel_m = static_cast<float>(state.range(2)) / 100.0f;
   PointPipeline pipeline(cfg);
-  const auto lidar = synthetic_frame(lidar_points, PointSource::kLidar, 1);
-  const auto front = synthetic_frame(camera_points, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_frame(camera_points, PointSource::kCameraRear, 3);
+  const auto lidar = synthetic_terrain_frame(lidar_points, PointSource::kLidar, 1);
+  const auto front = synthetic_terrain_frame(camera_points, PointSource::kCameraFront, 2);
+  const auto rear = synthetic_terrain_frame(camera_points, PointSource::kCameraRear, 3);
   const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
                                     {front, Eigen::Isometry3f::Identity()},
                                     {rear, Eigen::Isometry3f::Identity()}};
@@ -71,9 +55,9 @@ BENCHMARK(BM_PointPipelineStep)
 
 // the stages alone, on the training-default point counts
 void BM_FusionOnly(benchmark::State& state) {
-  const auto lidar = synthetic_frame(10000, PointSource::kLidar, 1);
-  const auto front = synthetic_frame(6144, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_frame(6144, PointSource::kCameraRear, 3);
+  const auto lidar = synthetic_terrain_frame(10000, PointSource::kLidar, 1);
+  const auto front = synthetic_terrain_frame(6144, PointSource::kCameraFront, 2);
+  const auto rear = synthetic_terrain_frame(6144, PointSource::kCameraRear, 3);
   const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
                                     {front, Eigen::Isometry3f::Identity()},
                                     {rear, Eigen::Isometry3f::Identity()}};
@@ -89,7 +73,7 @@ void BM_FusionOnly(benchmark::State& state) {
 BENCHMARK(BM_FusionOnly)->Unit(benchmark::kMicrosecond);
 
 void BM_VoxelizeOnly(benchmark::State& state) {
-  const auto cloud = synthetic_frame(22288, PointSource::kLidar, 1);
+  const auto cloud = synthetic_terrain_frame(22288, PointSource::kLidar, 1);
   VoxelGrid grid(paper_crop_box_B(), 0.1f);
   for (auto _ : state) {
     grid.clear();
