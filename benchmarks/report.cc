@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
 #include "benchmarks/result_tables.h"
 #include "benchmarks/success_stats.h"
@@ -20,16 +21,6 @@
 #include "policies/network_kind.h"
 
 namespace unipoint {
-namespace {
-
-std::string pct(double fraction) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * fraction);
-  return buf;
-}
-
-}  // namespace
-
 std::string machine_description() {
   std::string model = "unknown CPU";
   std::ifstream cpuinfo("/proc/cpuinfo");
@@ -100,7 +91,7 @@ std::string format_report(const std::string& protocol_name, const std::string& d
         continue;
       }
       const RateEstimate e = wilson_interval(it->second.first, it->second.second);
-      md << " " << pct(e.rate) << " [" << pct(e.low) << ", " << pct(e.high) << "] n=" << e.n;
+      md << " " << format_pct(e.rate) << " [" << format_pct(e.low) << ", " << format_pct(e.high) << "] n=" << e.n;
       if (ref) {
         char buf[32];
         std::snprintf(buf, sizeof buf, " (%.1f)", *ref);

@@ -6,24 +6,13 @@
 #include <set>
 #include <sstream>
 
+#include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 
 namespace unipoint {
 namespace {
-
-std::string pct(double fraction) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.1f", 100.0 * fraction);
-  return buf;
-}
-
-std::string fixed(double v, int digits) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 // Outcome counts of a group of episodes.
 struct Tally {
@@ -91,13 +80,13 @@ std::string sim_success_csv(const std::vector<EpisodeRecord>& records, int level
     for (const auto& t : paper_terrain_order()) {
       const auto it = tally[m].find(t);
       const auto ref = paper.success(m, t);
-      const std::string paper_cell = ref ? fixed(*ref, 1) : "";
+      const std::string paper_cell = ref ? format_fixed(*ref, 1) : "";
       if (it == tally[m].end() || it->second.n() == 0) {
         out << ",,0,,," << paper_cell;
         continue;
       }
       const RateEstimate e = it->second.rate();
-      out << "," << pct(e.rate) << "," << e.n << "," << pct(e.low) << "," << pct(e.high) << ","
+      out << "," << format_pct(e.rate) << "," << e.n << "," << format_pct(e.low) << "," << format_pct(e.high) << ","
           << paper_cell;
     }
     out << "," << sim_faults[m] << "\n";
@@ -121,8 +110,8 @@ std::string success_by_level_csv(const std::vector<EpisodeRecord>& records) {
     const Tally& t = tally[g];
     const RateEstimate e = t.rate();
     out << std::get<0>(g) << "," << std::get<1>(g) << "," << std::get<2>(g) << "," << std::get<3>(g)
-        << "," << t.n() << "," << t.success << "," << pct(e.rate) << "," << pct(e.low) << ","
-        << pct(e.high) << "," << t.fall << "," << t.timeout << "," << t.policy_fault << ","
+        << "," << t.n() << "," << t.success << "," << format_pct(e.rate) << "," << format_pct(e.low) << ","
+        << format_pct(e.high) << "," << t.fall << "," << t.timeout << "," << t.policy_fault << ","
         << t.sim_fault << "\n";
   }
   return out.str();
@@ -156,13 +145,13 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
         const auto m = paper.degradation.find(g.first);
         if (m != paper.degradation.end()) {
           const auto v = m->second.find(loss);
-          if (v != m->second.end()) paper_cell = fixed(v->second, 1);
+          if (v != m->second.end()) paper_cell = format_fixed(v->second, 1);
         }
       } catch (const std::exception&) {
       }
     }
-    out << g.first << "," << g.second << "," << names << "," << e.n << "," << pct(e.rate) << ","
-        << pct(e.low) << "," << pct(e.high) << "," << paper_cell << "\n";
+    out << g.first << "," << g.second << "," << names << "," << e.n << "," << format_pct(e.rate) << ","
+        << format_pct(e.low) << "," << format_pct(e.high) << "," << paper_cell << "\n";
   }
   return out.str();
 }
@@ -187,7 +176,7 @@ std::string ablation_metrics_csv(const std::vector<EpisodeRecord>& records) {
     if (t == metric->second.end()) return std::string();
     const std::string row = method == "unipoint" ? "full" : method;
     const auto v = t->second.find(row);
-    return v == t->second.end() ? std::string() : fixed(v->second, 1);
+    return v == t->second.end() ? std::string() : format_fixed(v->second, 1);
   };
   std::ostringstream out;
   out << "method,terrain,n,mean_abs_velocity_error_mps,illegal_contact_ratio_pct,"
@@ -197,7 +186,7 @@ std::string ablation_metrics_csv(const std::vector<EpisodeRecord>& records) {
     const std::size_t n = t.n();
     const double vel = n ? t.velocity_error_sum / static_cast<double>(n) : 0.0;
     const double contact = n ? t.illegal_contact_sum / static_cast<double>(n) : 0.0;
-    out << g.first << "," << g.second << "," << n << "," << fixed(vel, 3) << "," << pct(contact)
+    out << g.first << "," << g.second << "," << n << "," << format_fixed(vel, 3) << "," << format_pct(contact)
         << "," << paper_contact(g.first, g.second) << "\n";
   }
   return out.str();
