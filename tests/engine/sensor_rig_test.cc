@@ -83,5 +83,44 @@ TEST(SensorRig, FailedLidarRemovesExactlyItsPoints) {
   EXPECT_GT(cameras, 1000);
 }
 
+// A LiDAR moving at speed v along +x past a wall x = 3 m sees each point shifted by the motion
+// between its firing and the frame's end: in the frame-end base frame, a point fired at time t
+// lies at x = 3 - v t, where the true wall is at 3 - v T. Still, there is no shear.
+void check_sweep(double v) {
+  const Block wall[] = {make_box(3.0, 3.5, -20, 20, -5, 5)};
+  const EmbreeScene scene(EmbreeDevice::shared(), mesh_from_blocks(wall, "wall"));
+  SensorRigConfig cfg;
+  cfg.cameras = false;
+  cfg.jt128.range_noise_sigma_m = 0.0f;
+  cfg.jt128.range_quantum_m = 0.0f;
+  cfg.jt128.calibration_jitter_deg = 0.0f;
+  cfg.degradation = DegradationConfig{};
+  cfg.degradation.noise_sigma_m = cfg.degradation.dropout = cfg.degradation.outlier_fraction = 0.0f;
+  cfg.degradation.max_frame_lag = 0;
+  SensorRig rig(cfg);
+  rig.reset(1, 0, 0);
+  const double dt = 0.005;
+  for (int k = 0; k < 10; ++k) {  // one 50 ms frame
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation().x() = v * (k + 1) * dt;  // base and sensor move together
+    rig.on_substep(k * dt, (k + 1) * dt, scene, X, X, X, X);
+  }
+  rig.end_control_step(BoxB{});
+  const auto& pts = rig.last_fused_cloud_B().points;
+  ASSERT_GT(pts.size(), 10000u);
+  double worst = 0, x_min = 1e9, x_max = -1e9;
+  for (const Point& p : pts) {
+    worst = std::max(worst, std::abs(p.p.x() - (3.0 - v * p.time_s)));
+    x_min = std::min<double>(x_min, p.p.x());
+    x_max = std::max<double>(x_max, p.p.x());
+  }
+  // the pose is sampled per 5 ms substep, so a ray sees the sensor where the substep ends
+  EXPECT_LT(worst, v * dt + 1e-4) << "v = " << v;
+  EXPECT_NEAR(x_max - x_min, v * 0.05, v * dt + 1e-4) << "shear across the sweep, v = " << v;
+}
+
+TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }
+TEST(SensorRig, StillSensorNoShear) { check_sweep(0.0); }
+
 }  // namespace
 }  // namespace unipoint
