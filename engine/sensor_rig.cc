@@ -125,6 +125,15 @@ void SensorRig::on_substep(double t0_s, double t1_s, const EmbreeScene& terrain,
   }
 }
 
+const std::vector<Point>* SensorRig::latest_frame_B(PointSource source) const {
+  switch (source) {
+    case PointSource::kLidar: return lidar_frames_.get(0);
+    case PointSource::kCameraFront: return front_frames_.get(0);
+    case PointSource::kCameraRear: return rear_frames_.get(0);
+    default: return nullptr;
+  }
+}
+
 void SensorRig::end_control_step(const BoxB& torso_B) {
   fused_B_.clear();
   const auto add = [&](const FrameLagBuffer& buf, int lag, bool on) {

@@ -53,6 +53,9 @@ class SensorRig {
   // The latest camera depth image (m, 0 invalid), `camera` 0 front, 1 rear; empty before the first.
   const DepthImage& depth(int camera) const { return depth_[static_cast<std::size_t>(camera)]; }
   const PointCloud& last_fused_cloud_B() const { return fused_B_; }
+  // The newest completed frame of one sensor, in the base frame at that frame's end (nullptr
+  // before the first), without degradation.
+  const std::vector<Point>* latest_frame_B(PointSource source) const;
   const SensorRigConfig& config() const { return config_; }
   void set_degradation(const DegradationConfig& d) { config_.degradation = d; }
   std::size_t rays_cast() const { return rays_cast_; }
