@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include "engine/env.h"
 #include "terrains/primitives.h"
 #include "terrains/terrain_generator.h"
@@ -117,6 +119,51 @@ void check_sweep(double v) {
   // the pose is sampled per 5 ms substep, so a ray sees the sensor where the substep ends
   EXPECT_LT(worst, v * dt + 1e-4) << "v = " << v;
   EXPECT_NEAR(x_max - x_min, v * 0.05, v * dt + 1e-4) << "shear across the sweep, v = " << v;
+}
+
+// Standing 1 m before a 0.45 m thin barrier: the point tokens include the plate's face, while the
+// height map (1.6 x 1.0 m around the base, 0.1 m cells) records at most a thin strip of it.
+TEST(SensorRig, ThinBarrierVisibleInTokensNotInTheHeightMap) {
+  TerrainMesh mesh = generate_tile(params_with_difficulty(TerrainType::kBarrier, std::vector<double>{0.45}), 0);
+  const auto geometry = [&](const char* name) {
+    for (const NamedValue& v : mesh.meta.geometry) {
+      if (v.name == name) return v.value;
+    }
+    throw std::runtime_error(std::string("barrier tile has no geometry value ") + name);
+  };
+  // the first plate's near face (terrains/README.md: the section starts with a lead of ground)
+  const double face_x = geometry("obstacle_start_x") + geometry("barrier_lead");
+  mesh.meta.start.x = face_x - 1.0;
+  TerrainTile tile;
+  tile.mesh = std::make_shared<const TerrainMesh>(mesh);
+  tile.bullet = std::make_shared<const BulletTerrain>(*tile.mesh);
+  tile.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *tile.mesh);
+  EnvConfig cfg;
+  cfg.domain_randomization = false;
+  cfg.obs_noise.enabled = false;
+  cfg.simulate_sensors = true;
+  Env env(robot(), cfg, 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 10; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));
+  Observation obs;
+  const ObsFieldMask m = field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask) |
+                         field_bit(ObsField::kHeightMap);
+  obs.allocate(1, m);
+  env.write_observation(m, 0, &obs);
+  const double base_x = env.state().X_WB.translation().x(), base_z = env.state().X_WB.translation().z();
+  int face_tokens = 0;
+  for (int t = 0; t < kNumTokens; ++t) {
+    if (obs.token_mask.data[static_cast<std::size_t>(t)] == 0.0f) continue;
+    const float* tok = &obs.tokens.data[static_cast<std::size_t>(4 * t)];
+    // on the plate: within a voxel of its face, clearly above the ground
+    if (std::abs(tok[0] - (face_x - base_x)) < 0.1 && tok[2] + base_z > 0.1) ++face_tokens;
+  }
+  int raised_cells = 0;
+  for (float h : obs.height_map.data) raised_cells += h + base_z > 0.1;
+  std::cout << "thin barrier 1 m ahead: " << face_tokens << " of 400 tokens on its face, "
+            << raised_cells << " of 187 height-map cells raised\n";
+  EXPECT_GE(face_tokens, 3);
+  EXPECT_LE(raised_cells, 11);  // at most one row of the 17 x 11 map
 }
 
 TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }
