@@ -46,8 +46,8 @@ std::string format_report(const std::string& protocol_name, const std::string& d
      << " episodes). Success = crossing the goal line within the terrain's time limit without a "
         "fall; falls, timeouts and policy faults are failures; simulation faults are excluded "
         "and counted apart. Intervals are Wilson 95%. The paper's figures (its Table of "
-        "simulation success, n = 5,000 per cell) stand beside ours for comparison only; our "
-        "policies were trained as their training cards say, which is not the paper's budget.\n\n";
+        "simulation success, n = 5,000 per cell, policies trained ~40 h on two RTX 5090s) stand "
+        "beside ours for comparison only; how each of ours was made is listed under Policies.\n\n";
 
   if (!methods.empty()) {
     md << "## Policies\n\n";
