@@ -166,6 +166,36 @@ TEST(SensorRig, ThinBarrierVisibleInTokensNotInTheHeightMap) {
   EXPECT_LE(raised_cells, 11);  // at most one row of the 17 x 11 map
 }
 
+// The head LiDAR (pitched 85 deg forward) covers the ground right in front of the feet, where
+// the next footholds are: count its returns in the 0.3 x 0.3 m patch ahead of each toe.
+TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
+  EnvConfig cfg;
+  cfg.domain_randomization = false;
+  cfg.obs_noise.enabled = false;
+  cfg.simulate_sensors = true;
+  cfg.sensors.cameras = false;
+  const TerrainTile tile = tile_of(TerrainType::kStairs, 0);
+  Env env(robot(), cfg, 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 3; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));  // one full sweep
+  const std::vector<Point>* frame = env.sensors()->latest_frame_B(PointSource::kLidar);
+  ASSERT_NE(frame, nullptr);
+  const Eigen::Isometry3d X_BW = env.state().X_WB.inverse();
+  for (const FootState& foot : env.state().feet) {
+    const Eigen::Vector3d sole_B = X_BW * foot.X_WF.translation();
+    const double toe_x = sole_B.x() + 0.135;  // soles are 0.27 m long (robots/README.md)
+    int hits = 0;
+    for (const Point& p : *frame) {
+      if (p.p.x() > toe_x && p.p.x() < toe_x + 0.3 && std::abs(p.p.y() - sole_B.y()) < 0.15 &&
+          std::abs(p.p.z() - sole_B.z()) < 0.03) {
+        ++hits;
+      }
+    }
+    std::cout << "LiDAR returns in the 0.3 x 0.3 m ahead of the foot at y = " << sole_B.y() << ": " << hits << "\n";
+    EXPECT_GE(hits, 5) << "foot at y = " << sole_B.y();
+  }
+}
+
 TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }
 TEST(SensorRig, StillSensorNoShear) { check_sweep(0.0); }
 
