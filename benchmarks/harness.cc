@@ -60,6 +60,10 @@ std::string protocol_fingerprint(const Protocol& protocol) {
     for (char c : s.key.method) h = mix64(h ^ static_cast<unsigned char>(c));
   }
   h = mix64(h ^ static_cast<std::uint64_t>(protocol.command_vx_mps * 1e6));
+  // where each method's policy comes from: resuming with another checkpoint would mix two runs
+  for (const MethodSpec& m : protocol.methods) {
+    for (char c : m.spec) h = mix64(h ^ static_cast<unsigned char>(c));
+  }
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -146,6 +146,13 @@ TEST_F(HarnessTest, ResumeIntoAnotherProtocolIsRefused) {
   }
 }
 
+TEST_F(HarnessTest, ResumeWithAnotherPolicyForAMethodIsRefused) {
+  run(test_protocol(), root_ / "a", 1);
+  Protocol other = test_protocol();
+  other.methods[0].spec = "ckpt:another.ckpt";  // same method name, another policy
+  EXPECT_THROW(run(other, root_ / "a", 1, 0, 1, true), std::runtime_error);
+}
+
 TEST_F(HarnessTest, PolicyFaultsAndRunnerErrorsAreRecordedAndTheRunCompletes) {
   const Protocol p = test_protocol("[nan_plugin, throws, blind]");
   const auto r = run(p, root_ / "faults", 2);
