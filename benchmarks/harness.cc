@@ -223,7 +223,13 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
     for (const auto& [k, r] : done) all.push_back(r);
     write_result_tables(options.out_dir, all);
     write_report(options.out_dir, protocol.name, protocol.description, protocol.methods, all);
-    write_manifest(options.out_dir, protocol, fingerprint, options.threads, result.wall_s,
+    // a resumed run's manifest counts the wall time of every invocation that completed it
+    double wall_total = result.wall_s;
+    const fs::path manifest = options.out_dir / "manifest.json";
+    if (options.resume && fs::exists(manifest)) {
+      wall_total += read_json(manifest).value("wall_time_s", 0.0);
+    }
+    write_manifest(options.out_dir, protocol, fingerprint, options.threads, wall_total,
                    all.size());
   }
   return result;
