@@ -38,12 +38,9 @@ LatencyStats measure_latency(const std::function<void()>& fn, int warmup, int ru
   return s;
 }
 
-namespace {
-
-// A representative batch-1 observation: every field filled, every token valid.
-Observation bench_observation(const PolicyInputs& in) {
+Observation benchmark_observation(int batch, const PolicyInputs& in) {
   Observation obs;
-  obs.allocate(1, kAllObsFields, in.num_tokens);
+  obs.allocate(batch, kAllObsFields, in.num_tokens);
   RandomEngine rng = make_stream(1, 0, 0, StreamPurpose::kGeneric);
   for (int i = 0; i < kNumObsFields; ++i)
     for (float& v : obs.field(static_cast<ObsField>(i)).data) v = static_cast<float>(uniform(rng, -1, 1));
@@ -51,6 +48,10 @@ Observation bench_observation(const PolicyInputs& in) {
   for (float& v : obs.depth.data) v = static_cast<float>(uniform(rng, 0.3, 3.0));
   return obs;
 }
+
+namespace {
+
+// A representative batch-1 observation: every field filled, every token valid.
 
 struct RowSpec {
   const char* representation;
@@ -95,7 +96,7 @@ std::vector<ComputeRow> network_compute_rows(const ComputeTableOptions& options)
     config.kind = spec.kind;
     NetworkPolicy policy(config, 1);
     const NetworkStats stats = policy.stats();
-    const Observation obs = bench_observation(policy.inputs());
+    const Observation obs = benchmark_observation(1, policy.inputs());
     ActionBatch out;
     ComputeRow row;
     row.representation = spec.representation;

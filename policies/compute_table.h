@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "policies/policy.h"
+
 namespace unipoint {
 
 struct LatencyStats {
@@ -47,5 +49,9 @@ void add_paper_values(const std::filesystem::path& paper_csv, std::vector<Comput
 
 // The CSV text (header + rows), floats with fixed decimals.
 std::string compute_table_csv(const std::vector<ComputeRow>& rows);
+
+// A full observation batch of fixed pseudo-random values (all tokens valid, depths 0.3-3 m), the
+// input of every latency measurement.
+Observation benchmark_observation(int batch, const PolicyInputs& in);
 
 }  // namespace unipoint

@@ -21,4 +21,12 @@ std::vector<Point> synthetic_terrain_frame(std::size_t n, PointSource source, st
   return pts;
 }
 
+SyntheticSensorSet synthetic_sensor_set(std::size_t lidar_points, std::size_t points_per_camera) {
+  SyntheticSensorSet set;
+  set.lidar = synthetic_terrain_frame(lidar_points, PointSource::kLidar, 1);
+  set.front = synthetic_terrain_frame(points_per_camera, PointSource::kCameraFront, 2);
+  set.rear = synthetic_terrain_frame(points_per_camera, PointSource::kCameraRear, 3);
+  return set;
+}
+
 }  // namespace unipoint

@@ -23,13 +23,9 @@ ComputeRow point_pipeline_row(float voxel_m, int warmup, int runs) {
   cfg.voxel_m = voxel_m;
   if (voxel_m < 0.075f) cfg.tokens_per_frame = 640;  // the 0.05 m network's token budget
   PointPipeline pipeline(cfg);
-  const auto lidar = synthetic_terrain_frame(10000, PointSource::kLidar, 1);
-  const auto front = synthetic_terrain_frame(6144, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_terrain_frame(6144, PointSource::kCameraRear, 3);
-  const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
-                                    {front, Eigen::Isometry3f::Identity()},
-                                    {rear, Eigen::Isometry3f::Identity()}};
-  const BoxB torso_B{Eigen::Vector3f(-0.15f, -0.2f, -0.1f), Eigen::Vector3f(0.15f, 0.2f, 0.2f)};
+  const SyntheticSensorSet set = synthetic_sensor_set();
+  const auto frames = set.views();
+  const BoxB& torso_B = set.torso_B;
   PointCloud cloud_B;
   auto rng = make_stream(7, 0, 0, StreamPurpose::kVoxelSampling);
   std::vector<float> tokens(cfg.token_count() * 4), mask(cfg.token_count());

@@ -20,13 +20,9 @@ void BM_PointPipelineStep(benchmark::State& state) {
   PointPipelineConfig cfg;
   cfg.voxel_m = static_cast<float>(state.range(2)) / 100.0f;
   PointPipeline pipeline(cfg);
-  const auto lidar = synthetic_terrain_frame(lidar_points, PointSource::kLidar, 1);
-  const auto front = synthetic_terrain_frame(camera_points, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_terrain_frame(camera_points, PointSource::kCameraRear, 3);
-  const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
-                                    {front, Eigen::Isometry3f::Identity()},
-                                    {rear, Eigen::Isometry3f::Identity()}};
-  const BoxB torso_B{Eigen::Vector3f(-0.15f, -0.2f, -0.1f), Eigen::Vector3f(0.15f, 0.2f, 0.2f)};
+  const SyntheticSensorSet set = synthetic_sensor_set(lidar_points, camera_points);
+  const auto frames = set.views();
+  const BoxB& torso_B = set.torso_B;
   PointCloud cloud_B;
   cloud_B.points.reserve(lidar_points + 2 * camera_points);
   auto rng = make_stream(7, 0, 0, StreamPurpose::kVoxelSampling);
@@ -55,13 +51,9 @@ BENCHMARK(BM_PointPipelineStep)
 
 // the stages alone, on the training-default point counts
 void BM_FusionOnly(benchmark::State& state) {
-  const auto lidar = synthetic_terrain_frame(10000, PointSource::kLidar, 1);
-  const auto front = synthetic_terrain_frame(6144, PointSource::kCameraFront, 2);
-  const auto rear = synthetic_terrain_frame(6144, PointSource::kCameraRear, 3);
-  const SensorFrameView frames[] = {{lidar, Eigen::Isometry3f::Identity()},
-                                    {front, Eigen::Isometry3f::Identity()},
-                                    {rear, Eigen::Isometry3f::Identity()}};
-  const BoxB torso_B{Eigen::Vector3f(-0.15f, -0.2f, -0.1f), Eigen::Vector3f(0.15f, 0.2f, 0.2f)};
+  const SyntheticSensorSet set = synthetic_sensor_set();
+  const auto frames = set.views();
+  const BoxB& torso_B = set.torso_B;
   PointCloud cloud_B;
   cloud_B.points.reserve(30000);
   for (auto _ : state) {

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "policies/compute_table.h"
 #include "policies/network_policy.h"
 #include "policies/plugin_policy.h"
 #include "policies/torch_runtime.h"
@@ -12,23 +13,12 @@
 namespace unipoint {
 namespace {
 
-Observation filled_observation(int batch, const PolicyInputs& in) {
-  Observation obs;
-  obs.allocate(batch, kAllObsFields, in.num_tokens);
-  RandomEngine rng = make_stream(1, 0, 0, StreamPurpose::kGeneric);
-  for (int i = 0; i < kNumObsFields; ++i)
-    for (float& v : obs.field(static_cast<ObsField>(i)).data) v = static_cast<float>(uniform(rng, -1, 1));
-  std::fill(obs.token_mask.data.begin(), obs.token_mask.data.end(), 1.0f);
-  for (float& v : obs.depth.data) v = static_cast<float>(uniform(rng, 0.3, 3.0));
-  return obs;
-}
-
 void BM_Network(benchmark::State& state, NetworkKind kind) {
   configure_torch_for_latency(1);
   NetworkConfig config;
   config.kind = kind;
   NetworkPolicy policy(config, 1);
-  const Observation obs = filled_observation(static_cast<int>(state.range(0)), policy.inputs());
+  const Observation obs = benchmark_observation(static_cast<int>(state.range(0)), policy.inputs());
   ActionBatch out;
   for (auto _ : state) {
     policy.act_mean(obs, &out);
@@ -43,7 +33,7 @@ void BM_Network(benchmark::State& state, NetworkKind kind) {
 
 void BM_Plugin(benchmark::State& state, const std::string& spec) {
   std::unique_ptr<Policy> policy = open_policy(spec);
-  const Observation obs = filled_observation(static_cast<int>(state.range(0)), policy->inputs());
+  const Observation obs = benchmark_observation(static_cast<int>(state.range(0)), policy->inputs());
   ActionBatch out;
   for (auto _ : state) {
     policy->act_mean(obs, &out);
