@@ -52,6 +52,14 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
     X.translation() = lowest->X_LS.translation() - Eigen::Vector3d(0, 0, 0.5 * lowest->box_size.z());
     X_body_sole_.push_back(X);
   }
+  // joint limits of the driven joints, for the action targets
+  q_min_.resize(robot_->num_actions());
+  q_max_.resize(robot_->num_actions());
+  for (int i = 0; i < robot_->num_actions(); ++i) {
+    const JointInfo& j = m.dof_joint(robot_->driven_dofs[static_cast<std::size_t>(i)]);
+    q_min_(i) = j.lower;
+    q_max_(i) = j.upper;
+  }
   if (config_.simulate_sensors) {
     const auto link_of = [&](const std::string& name) {
       const auto& frames = robot_->config.sensor_frames;
@@ -243,15 +251,12 @@ void Env::physics_substep() {
   }
 
   // sole kinematics by finite differences over the substep (and the sensors, after capture)
-  const std::vector<Eigen::Isometry3d> prev_feet = [&] {
-    std::vector<Eigen::Isometry3d> x;
-    for (const auto& f : state_.feet) x.push_back(f.X_WF);
-    return x;
-  }();
+  prev_sole_W_.resize(state_.feet.size());
+  for (std::size_t f = 0; f < state_.feet.size(); ++f) prev_sole_W_[f] = state_.feet[f].X_WF.translation();
   capture_state();
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     const Eigen::Vector3d v =
-        (state_.feet[f].X_WF.translation() - prev_feet[f].translation()) / config_.physics_dt_s;
+        (state_.feet[f].X_WF.translation() - prev_sole_W_[f]) / config_.physics_dt_s;
     const double acc = (v - prev_sole_velocity_W_[f]).norm() / config_.physics_dt_s;
     state_.feet[f].acceleration_mps2 = std::max(state_.feet[f].acceleration_mps2, acc);
     state_.feet[f].velocity_W = v;
@@ -278,14 +283,8 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   action_ = action;
 
   // targets of this control step enter the delay line at its first substep
-  Eigen::VectorXd q_min(a.num_actions()), q_max(a.num_actions());
-  for (int i = 0; i < a.num_actions(); ++i) {
-    const JointInfo& j = a.model->dof_joint(a.driven_dofs[static_cast<std::size_t>(i)]);
-    q_min(i) = j.lower;
-    q_max(i) = j.upper;
-  }
   delay_.push(substep_, action_to_joint_targets(action, config_.action_clip, a.config.action_scale,
-                                                a.default_action_q, q_min, q_max));
+                                                a.default_action_q, q_min_, q_max_));
   std::fill(state_.body_contact.begin(), state_.body_contact.end(), 0);
   std::fill(contact_force_sum_.begin(), contact_force_sum_.end(), 0.0);
   for (auto& f : state_.feet) f.acceleration_mps2 = 0.0;

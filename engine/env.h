@@ -113,6 +113,8 @@ class Env {
   RobotState state_;
   RobotState delayed_state_;  // the state one substep before the end of the control step
   std::vector<Eigen::Vector3d> prev_sole_velocity_W_;
+  std::vector<Eigen::Vector3d> prev_sole_W_;  // sole positions before the substep (scratch)
+  Eigen::VectorXd q_min_, q_max_;             // driven joints' position limits (rad)
   std::vector<double> contact_force_sum_;
   Eigen::VectorXd last_unclipped_tau_;
   Eigen::VectorXd action_, prev_action_, prev_prev_action_;
