@@ -10,6 +10,13 @@ find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+# MPI (OpenMPI) for distributed training and sharded evaluation; optional: without it
+# core/mpi_comm.cc is a one-rank fallback. Only the C API is used (no deprecated C++ bindings).
+option(UNIPOINT_WITH_MPI "Use MPI when found" ON)
+if(UNIPOINT_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # the peer simulator of the environment benchmark (Debian libmujoco-dev). Its CMake config names
 # qhull's header folder, which only libqhull-dev provides; the library itself needs nothing more
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)

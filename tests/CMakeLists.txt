@@ -6,3 +6,17 @@ foreach(folder core terrains robots sensors engine policies benchmarks)
     unipoint_test_dir(unipoint_${folder}_tests ${folder} unipoint_${folder})
   endif()
 endforeach()
+
+# core/mpi_comm under a real launcher: 2 ranks (more than this machine's cores is fine with
+# --oversubscribe). CI runs as root, which OpenMPI refuses unless told it is intended.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(mpi_comm_ranks core/mpi_comm_ranks_main.cc)
+  target_compile_options(mpi_comm_ranks PRIVATE ${UNIPOINT_WARNING_FLAGS})
+  target_link_libraries(mpi_comm_ranks PRIVATE unipoint_core)
+  add_test(NAME core.mpi_comm_ranks_2
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                   $<TARGET_FILE:mpi_comm_ranks> 2)
+  set_tests_properties(core.mpi_comm_ranks_2 PROPERTIES TIMEOUT 120
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
