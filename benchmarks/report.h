@@ -8,6 +8,7 @@
 
 #include "benchmarks/episode.h"
 #include "benchmarks/protocol.h"
+#include "core/machine_info.h"  // machine_description(), used in manifests
 
 namespace unipoint {
 
@@ -23,8 +24,5 @@ void write_report(const std::filesystem::path& dir, const std::string& protocol_
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
                     std::size_t episodes);
-
-// "model name" of the first CPU, core count and host name, for manifests and training cards.
-std::string machine_description();
 
 }  // namespace unipoint
