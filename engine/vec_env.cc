@@ -40,8 +40,28 @@ void VecEnv::start_episode(std::size_t i) {
   ++episode_[i];
 }
 
-void VecEnv::reset_all() {
+void VecEnv::reset_all() { restart_all(); }
+
+void VecEnv::restart_all() {
   pool_.parallel_for(envs_.size(), [&](std::size_t i) { start_episode(i); });
+}
+
+VecEnv::ResumeState VecEnv::resume_state() const {
+  ResumeState s;
+  s.next_episode = episode_;
+  for (int i = 0; i < num_envs(); ++i) s.level.push_back(curriculum_.level(i));
+  return s;
+}
+
+void VecEnv::restore_and_restart(const ResumeState& state) {
+  if (state.next_episode.size() != envs_.size() || state.level.size() != envs_.size()) {
+    throw std::invalid_argument("VecEnv::restore_and_restart: state holds " +
+                                std::to_string(state.next_episode.size()) + " environments, this VecEnv " +
+                                std::to_string(envs_.size()));
+  }
+  episode_ = state.next_episode;
+  for (int i = 0; i < num_envs(); ++i) curriculum_.set_level(i, state.level[static_cast<std::size_t>(i)]);
+  restart_all();
 }
 
 const VecStepResult& VecEnv::step(const std::vector<float>& actions) {

@@ -47,6 +47,20 @@ class VecEnv {
   // Fills `obs` (allocated here for N environments and config.fields).
   void write_observations(Observation* obs);
 
+  // Ends every running episode without a curriculum update and starts each environment's next
+  // episode. The trainer does this at each checkpoint, so that a run resumed from one continues
+  // exactly as the uninterrupted run did (no Bullet state needs saving).
+  void restart_all();
+
+  // What a checkpoint needs to continue: each environment's next episode index and its level.
+  struct ResumeState {
+    std::vector<std::uint64_t> next_episode;
+    std::vector<int> level;
+  };
+  ResumeState resume_state() const;
+  // Restores `state` (sizes must match num_envs) and starts every environment's next episode.
+  void restore_and_restart(const ResumeState& state);
+
   const Env& env(int i) const { return *envs_.at(static_cast<std::size_t>(i)); }
   const TerrainCurriculum& curriculum() const { return curriculum_; }
   std::uint64_t episodes_started(int i) const { return episode_.at(static_cast<std::size_t>(i)); }

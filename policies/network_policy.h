@@ -41,6 +41,7 @@ class NetworkPolicy final : public Policy {
   void reset(std::span<const int> env_ids) override;
   PolicyResult act(const Observation& obs, ActMode mode, RandomEngine* rng,
                    ActionBatch* out) override;
+  std::vector<float> last_attention() const override;
 
   const NetworkConfig& config() const { return config_; }
   NetworkStats stats() const;

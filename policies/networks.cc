@@ -180,6 +180,7 @@ torch::Tensor CrossAttentionImpl::forward(const torch::Tensor& s, const torch::T
       matmul_counted(u * scale, points.transpose(1, 2)) + (valid - 1.0f) * 1e9f;  // [B, h, N]
   // times the mask: with no valid token at all the context is 0 rather than an average of padding
   const torch::Tensor w = torch::softmax(scores, -1) * valid;
+  last_weights = w.detach();  // for Policy::last_attention (a handle, no copy)
   const torch::Tensor context = matmul_counted(w, points);  // [B, h, d]
   return linear(out, context.reshape({b, heads_ * point_dim_}));
 }
@@ -223,11 +224,18 @@ torch::Tensor proprio_input(const TorchObs& obs) {
                     1);
 }
 
+constexpr std::int64_t kProprioInput = kProprioHistory * kProprioDim + kCommandDim;
+
 }  // namespace
 
 ActorCriticImpl::ActorCriticImpl(const NetworkConfig& config) : config_(config) {
   const NetworkKind k = config.kind;
-  const std::int64_t proprio_in = kProprioHistory * kProprioDim + kCommandDim;
+  const std::int64_t proprio_in = kProprioInput;
+  // identity until a trainer sets them: an untrained network acts exactly as without them
+  proprio_mean_ = register_buffer("proprio_norm_mean", torch::zeros({kProprioInput}));
+  proprio_inv_std_ = register_buffer("proprio_norm_inv_std", torch::ones({kProprioInput}));
+  privileged_mean_ = register_buffer("privileged_norm_mean", torch::zeros({kPrivilegedDim}));
+  privileged_inv_std_ = register_buffer("privileged_norm_inv_std", torch::ones({kPrivilegedDim}));
   proprio_ = register_module("proprio", Mlp(proprio_in, std::vector<std::int64_t>{kState, kState}, true));
   std::int64_t trunk_in = kState;
   if (uses_points(k)) {
@@ -268,7 +276,7 @@ ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
   torch::Tensor s;
   {
     MacBlock block("proprio");
-    s = proprio_->forward(proprio_input(obs));
+    s = proprio_->forward(normalized_proprio(obs));
   }
   std::vector<torch::Tensor> parts{s};
   if (!points_.is_empty()) {
@@ -310,7 +318,23 @@ ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
 }
 
 torch::Tensor ActorCriticImpl::critic(const TorchObs& obs) {
-  return critic_->forward(torch::cat({proprio_input(obs), obs.privileged}, 1));
+  const torch::Tensor privileged = (obs.privileged - privileged_mean_) * privileged_inv_std_;
+  return critic_->forward(torch::cat({normalized_proprio(obs), privileged}, 1));
+}
+
+torch::Tensor ActorCriticImpl::normalized_proprio(const TorchObs& obs) const {
+  return (proprio_input(obs) - proprio_mean_) * proprio_inv_std_;
+}
+
+void ActorCriticImpl::set_normalization(const torch::Tensor& proprio_mean,
+                                        const torch::Tensor& proprio_std,
+                                        const torch::Tensor& privileged_mean,
+                                        const torch::Tensor& privileged_std) {
+  torch::NoGradGuard no_grad;
+  proprio_mean_.copy_(proprio_mean);
+  proprio_inv_std_.copy_(1.0 / proprio_std);
+  privileged_mean_.copy_(privileged_mean);
+  privileged_inv_std_.copy_(1.0 / privileged_std);
 }
 
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed) {

@@ -117,6 +117,7 @@ class CrossAttentionImpl : public torch::nn::Module {
 
   torch::nn::Linear query{nullptr}, out{nullptr};
   torch::Tensor key_weight;  // [heads, head_dim (query side), point_dim]
+  torch::Tensor last_weights;  // softmax weights of the last forward, detached  [B, heads, N]
 
  private:
   std::int64_t heads_, point_dim_;
@@ -149,11 +150,25 @@ class ActorCriticImpl : public torch::nn::Module {
   ActorOutput actor(const TorchObs& obs);
   torch::Tensor critic(const TorchObs& obs);  // [B, 1]
   const NetworkConfig& config() const { return config_; }
+  // The running normalization of the proprio input [378] (history then command) and of the
+  // privileged vector [282]: x <- (x - mean) / std. Identity until a trainer sets it; stored in
+  // checkpoints as buffers.
+  void set_normalization(const torch::Tensor& proprio_mean, const torch::Tensor& proprio_std,
+                         const torch::Tensor& privileged_mean, const torch::Tensor& privileged_std);
+  const torch::Tensor& proprio_norm_mean() const { return proprio_mean_; }
+  const torch::Tensor& proprio_norm_inv_std() const { return proprio_inv_std_; }
   ObsFieldMask actor_fields() const;
   int num_tokens() const;
+  // Cross-attention weights of the last actor() [B, heads, N]; undefined without cross-attention.
+  torch::Tensor last_cross_attention() const {
+    return cross_.is_empty() ? torch::Tensor() : cross_->last_weights;
+  }
 
  private:
+  torch::Tensor normalized_proprio(const TorchObs& obs) const;
+
   NetworkConfig config_;
+  torch::Tensor proprio_mean_, proprio_inv_std_, privileged_mean_, privileged_inv_std_;
   Mlp proprio_{nullptr};
   PointEncoder points_{nullptr};
   CrossAttention cross_{nullptr};

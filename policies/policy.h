@@ -7,6 +7,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/random_stream.h"
 #include "engine/observation.h"
@@ -62,6 +63,11 @@ class Policy {
   // kSample needs `rng` (one stream for the batch) and is supported by built-in networks only.
   virtual PolicyResult act(const Observation& obs, ActMode mode, RandomEngine* rng,
                            ActionBatch* out) = 0;
+
+  // The cross-attention weight of each token in the last act() call (batch row 0), averaged over
+  // heads: [num_tokens], zero for padded tokens. Empty for policies without point
+  // cross-attention (the renderer colours tokens by it).
+  virtual std::vector<float> last_attention() const { return {}; }
 
   // Convenience: the mean actions.
   PolicyResult act_mean(const Observation& obs, ActionBatch* out) {

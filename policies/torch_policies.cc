@@ -103,6 +103,9 @@ struct NetworkPolicy::Impl {
   bool fast_enabled = true;
   UniPointFastWeights fast;
   std::int64_t fast_version = -1;
+  // token attention of the last fast-path act() (the torch path leaves it in the module)
+  std::vector<float> attention;
+  bool attention_fast = false;
 
   static bool cpu_supports_fast() {
 #if defined(UNIPOINT_FAST_AVX2)
@@ -119,10 +122,12 @@ struct NetworkPolicy::Impl {
                             k == NetworkKind::kUniPointVoxel02);
   }
 
-  // Sum of the parameters' version counters: any in-place update (optimizer step, load) bumps it.
+  // Sum of the parameters' and buffers' version counters: any in-place update (optimizer step,
+  // normalization update, load) bumps it.
   std::int64_t weights_version() const {
     std::int64_t v = 0;
     for (const auto& p : net->parameters()) v += static_cast<std::int64_t>(p._version());
+    for (const auto& b : net->buffers()) v += static_cast<std::int64_t>(b._version());
     return v;
   }
 
@@ -143,10 +148,16 @@ struct NetworkPolicy::Impl {
       const torch::Tensor t = get(key);
       return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel()));
     };
+    auto vector_of = [](const torch::Tensor& buffer) {
+      const torch::Tensor t = buffer.detach().to(torch::kFloat32).contiguous();
+      return Eigen::VectorXf(Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel()));
+    };
     auto layer = [&](const std::string& prefix) {
       return DenseLayer{matrix(prefix + ".weight"), vector(prefix + ".bias")};
     };
     UniPointFastWeights w;
+    w.proprio_mean = vector_of(net->proprio_norm_mean());
+    w.proprio_inv_std = vector_of(net->proprio_norm_inv_std());
     w.embed = layer("points.embed");
     for (int i = 0; i < 2; ++i) {
       const std::string a = "points.attention" + std::to_string(i + 1);
@@ -206,10 +217,13 @@ PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngi
       obs.validate(in.fields, in.num_tokens);
       impl_->refresh_fast();
       out->actions.resize({1, kNumActions});
-      unipoint_fast_forward(impl_->fast, obs, 0, out->actions.data.data());
+      impl_->attention.resize(static_cast<std::size_t>(obs.num_tokens()));
+      unipoint_fast_forward(impl_->fast, obs, 0, out->actions.data.data(), impl_->attention.data());
+      impl_->attention_fast = true;
       return check_actions(out->actions, obs.batch, kNumActions, name());
     }
     torch::InferenceMode guard;
+    impl_->attention_fast = false;
     const nets::ActorOutput a = impl_->net->actor(nets::to_torch(obs, in.fields, in.num_tokens));
     out->actions = to_float_tensor(a.mean);
     if (mode == ActMode::kSample) {
@@ -233,6 +247,15 @@ PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngi
     return error_result(name(), std::string(e.what()).substr(0, std::string(e.what()).find('\n')));
   }
   return check_actions(out->actions, obs.batch, kNumActions, name());
+}
+
+std::vector<float> NetworkPolicy::last_attention() const {
+  if (impl_->attention_fast) return impl_->attention;
+  const torch::Tensor w = impl_->net->last_cross_attention();
+  if (!w.defined() || w.dim() != 3 || w.size(0) < 1) return {};
+  torch::InferenceMode guard;
+  const torch::Tensor m = w[0].mean(0).to(torch::kFloat).contiguous();
+  return std::vector<float>(m.data_ptr<float>(), m.data_ptr<float>() + m.numel());
 }
 
 FloatTensor NetworkPolicy::value(const Observation& obs) const {

@@ -1,5 +1,6 @@
 #include "policies/unipoint_fast.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace unipoint {
@@ -28,7 +29,7 @@ Eigen::VectorXf dense(const DenseLayer& l, const Eigen::Ref<const Eigen::VectorX
 }  // namespace
 
 void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs, int env,
-                           float* actions) {
+                           float* actions, float* attention) {
   // valid tokens only: padding is neither key nor value, and its own outputs are never read
   const int n_all = obs.num_tokens();
   const float* tok = obs.tokens.data.data() + static_cast<std::size_t>(env) * n_all * kTokenDim;
@@ -69,6 +70,7 @@ void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs,
   const std::size_t hist = static_cast<std::size_t>(kProprioHistory) * kProprioDim;
   in.head(hist) = Eigen::Map<const Eigen::VectorXf>(obs.proprio_history.data.data() + env * hist, hist);
   in.tail(kCommandDim) = Eigen::Map<const Eigen::VectorXf>(obs.command.data.data() + env * kCommandDim, kCommandDim);
+  in = (in - w.proprio_mean).cwiseProduct(w.proprio_inv_std);
   Eigen::VectorXf s = dense(w.proprio[0], in);
   elu_inplace(s);
   s = dense(w.proprio[1], s);
@@ -79,11 +81,18 @@ void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs,
   const Eigen::VectorXf q = dense(w.query, s);
   Eigen::VectorXf context = Eigen::VectorXf::Zero(heads * dim);
   const float scale = 1.0f / std::sqrt(static_cast<float>(dim));
+  if (attention) std::fill(attention, attention + n_all, 0.0f);
   for (int h = 0; h < heads && n > 0; ++h) {
     const Eigen::VectorXf u = w.key[h].transpose() * q.segment(h * dim, dim) * scale;
     Eigen::VectorXf e = x * u;
     e = (e.array() - e.maxCoeff()).exp().matrix();
     e /= e.sum();
+    if (attention) {
+      // back to the token indices of obs (the valid ones in order)
+      for (int i = 0, r = 0; i < n_all; ++i) {
+        if (msk[i] > 0.5f) attention[i] += e[r++] / static_cast<float>(heads);
+      }
+    }
     context.segment(h * dim, dim).noalias() = x.transpose() * e;
   }
   const Eigen::VectorXf c = dense(w.out, context);

@@ -26,6 +26,7 @@ struct UniPointFastWeights {
     Eigen::VectorXf norm_w, norm_b;          // LayerNorm(32)
   } attention[2];
   int heads = 2;                             // self-attention heads (16 wide)
+  Eigen::VectorXf proprio_mean, proprio_inv_std;  // input normalization (378), as the torch net
   DenseLayer proprio[2];                     // 378 -> 512 -> 512
   DenseLayer query;                          // 512 -> 16 x 32
   std::vector<RowMatrixXf> key;              // 16 x [32 (query side), 32 (point side)]
@@ -34,8 +35,9 @@ struct UniPointFastWeights {
   DenseLayer mean;                           // 512 -> 23
 };
 
-// Mean actions [23] of environment `env` of `obs`.
+// Mean actions [23] of environment `env` of `obs`. With `attention` set, also each token's
+// cross-attention weight averaged over heads ([N], zero for padding).
 void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs, int env,
-                           float* actions);
+                           float* actions, float* attention = nullptr);
 
 }  // namespace unipoint

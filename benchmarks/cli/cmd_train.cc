@@ -1,0 +1,144 @@
+// `unipoint train --policy KIND [--config FILE] --out DIR`: PPO with the paper's recipe
+// (policies/ppo_trainer.h). `--resume DIR` continues a run exactly from its last checkpoint; a
+// first SIGINT/SIGTERM finishes the iteration, checkpoints and stops.
+
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "benchmarks/cli/command_registry.h"
+#include "core/atomic_file.h"
+#include "core/mpi_comm.h"
+#include "policies/ppo_trainer.h"
+
+namespace unipoint::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+void on_signal(int) {
+  g_stop = true;
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+struct TrainArgs {
+  std::string policy;
+  std::string config;
+  std::string out;
+  std::string resume;
+  int iterations = -1;
+  int num_envs = -1;
+  int threads = -1;
+  std::int64_t seed = -1;
+};
+
+// The short names next to the network names.
+NetworkKind policy_kind(const std::string& name) {
+  if (name == "height") return NetworkKind::kHeightSampling;
+  if (name == "cnn") return NetworkKind::kDepthCnn;
+  try {
+    return network_kind_from_name(name);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error("--policy '" + name + "': " + e.what() +
+                             " (or the short names height, cnn)");
+  }
+}
+
+TrainConfig build_config(const std::filesystem::path& config_yaml, const nlohmann::json& run) {
+  const std::string text = read_file(config_yaml);
+  TrainConfig c = read_train_config(ConfigNode::parse(text, config_yaml.string()));
+  c.policy = policy_kind(run.at("policy").get<std::string>());
+  const nlohmann::json& o = run.at("overrides");
+  if (o.contains("num_envs")) c.num_envs = o["num_envs"].get<int>();
+  if (o.contains("seed")) c.seed = o["seed"].get<std::uint64_t>();
+  if (o.contains("iterations")) c.iterations = o["iterations"].get<int>();
+  if (o.contains("threads")) c.threads = o["threads"].get<int>();
+  finalize_train_config(&c);
+  return c;
+}
+
+void run_train(const TrainArgs& a) {
+  const bool resume = !a.resume.empty();
+  const std::filesystem::path dir = resume ? a.resume : a.out;
+  if (dir.empty()) throw std::runtime_error("train: give --out DIR (or --resume DIR)");
+  const std::filesystem::path config_copy = dir / "config.yaml", run_json = dir / "run.json";
+  nlohmann::json run;
+  if (resume) {
+    if (!a.out.empty() && std::filesystem::path(a.out) != dir)
+      throw std::runtime_error("train: --resume " + a.resume + " continues in that folder; drop --out");
+    if (!std::filesystem::exists(run_json))
+      throw std::runtime_error("--resume " + a.resume + ": no run.json; not a training run folder");
+    try {
+      run = nlohmann::json::parse(read_file(run_json));
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(run_json.string() + ": malformed (" + e.what() + ")");
+    }
+    if (!a.policy.empty() && policy_kind(a.policy) != policy_kind(run.at("policy").get<std::string>()))
+      throw std::runtime_error("--policy " + a.policy + ": the run in " + dir.string() + " trains '" +
+                               run.at("policy").get<std::string>() + "'");
+    if (!a.config.empty() || a.num_envs > 0 || a.seed >= 0)
+      throw std::runtime_error("train --resume: the run keeps its configuration, environment count "
+                               "and seed; only --iterations and --threads may change");
+  } else {
+    if (a.policy.empty()) throw std::runtime_error("train: give --policy (unipoint, blind, height, cnn, concat, ...)");
+    policy_kind(a.policy);  // fails early on an unknown name
+    if (std::filesystem::exists(dir / "trainer_state.pt"))
+      throw std::runtime_error("train: " + dir.string() +
+                               " already holds a run; continue it with --resume or choose another --out");
+    std::filesystem::create_directories(dir);
+    write_file_atomic(config_copy, a.config.empty() ? std::string("{}\n") : read_file(a.config));
+    run = {{"policy", a.policy}, {"overrides", nlohmann::json::object()},
+           {"config_source", a.config.empty() ? "(defaults)" : a.config}};
+    if (a.num_envs > 0) run["overrides"]["num_envs"] = a.num_envs;
+    if (a.seed >= 0) run["overrides"]["seed"] = a.seed;
+  }
+  // --iterations and --threads may change from session to session (threads do not change results)
+  if (a.iterations > 0) run["overrides"]["iterations"] = a.iterations;
+  if (a.threads > 0) run["overrides"]["threads"] = a.threads;
+  const TrainConfig config = build_config(config_copy, run);
+  if (mpi::rank() == 0) write_file_atomic(run_json, run.dump(2) + "\n");
+
+  TrainOptions o;
+  o.out_dir = dir;
+  o.resume = resume;
+  o.stop_requested = &g_stop;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (mpi::rank() == 0)
+    std::cerr << "train: " << network_kind_info(config.policy).name << ", " << config.num_envs
+              << " environments x " << mpi::size() << " rank(s), " << config.threads
+              << " simulation thread(s), iterations up to " << config.iterations << " -> "
+              << dir.string() << (resume ? " (resuming)" : "") << "\n";
+  TrainSummary s;
+  try {
+    s = run_training(config, o);
+  } catch (const TrainingDiverged& e) {
+    throw std::runtime_error(std::string("training diverged: ") + e.what() +
+                             "; the last good checkpoint is kept in " + dir.string());
+  }
+  if (mpi::rank() == 0) {
+    std::cerr << "train: " << s.iterations_done << " iterations, " << s.env_steps << " env steps, "
+              << s.wall_time_s << " s in total -> " << s.checkpoint.string() << "\n";
+    if (s.interrupted) std::cerr << "train: interrupted; continue with --resume " << dir.string() << "\n";
+  }
+}
+
+CommandRegistrar train_registrar(20, "train", [](CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* sub = app.add_subcommand("train", "Train a policy with PPO (the paper's unified recipe)");
+  sub->add_option("--policy", args->policy, "unipoint, blind, height, cnn, concat (or any network name)");
+  sub->add_option("--config", args->config, "Training YAML (policies/train_config.h; default: the paper's recipe)");
+  sub->add_option("--out", args->out, "Run folder");
+  sub->add_option("--resume", args->resume, "Continue the run in this folder from its last checkpoint");
+  sub->add_option("--iterations", args->iterations, "Total PPO iterations of the run")->check(CLI::PositiveNumber);
+  sub->add_option("--num-envs", args->num_envs, "Environments per rank")->check(CLI::PositiveNumber);
+  sub->add_option("--threads", args->threads, "Simulation threads per rank")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", args->seed, "Run seed")->check(CLI::NonNegativeNumber);
+  sub->callback([args] { run_train(*args); });
+});
+
+}  // namespace
+}  // namespace unipoint::cli

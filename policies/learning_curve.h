@@ -1,0 +1,33 @@
+#pragma once
+// What a training run tells its readers: learning_curve.svg (episode return, success rate and
+// mean terrain level over environment steps, read from log.csv) and training_card.md (how the
+// checkpoint was made: steps, wall time, machine, seed, curriculum levels). Both written
+// atomically at every checkpoint.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace unipoint {
+
+struct TrainingCard {
+  std::string policy;
+  int iterations = 0;
+  std::int64_t env_steps = 0;
+  double wall_time_s = 0;
+  std::string machine;
+  std::uint64_t seed = 0;
+  int num_envs = 0;  // over all ranks
+  int threads = 0;
+  std::string git_commit;
+  std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
+};
+
+// Reads `log_csv` and writes an SVG with three panels sharing the x axis (environment steps).
+void write_learning_curve(const std::filesystem::path& log_csv, const std::filesystem::path& svg);
+
+// training_card.md in `dir`, including the last log row's return, success and levels.
+void write_training_card(const std::filesystem::path& dir, const TrainingCard& card);
+
+}  // namespace unipoint

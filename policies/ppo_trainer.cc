@@ -1,0 +1,690 @@
+// PPO in libtorch (policies/ppo_trainer.h): rollouts on a VecEnv, GAE, clipped surrogate and
+// value losses, Adam, gradients averaged over MPI ranks, checkpoints that resume exactly.
+//
+// Simulation (VecEnv, `threads`) and learning (torch, `learn_threads`, default 1) alternate:
+// rollout, then update. With one torch thread the weights are the same for any simulation
+// thread count (tests/policies/ppo_trainer_test.cc compares them).
+
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include "core/atomic_file.h"
+#include "core/machine_info.h"
+#include "core/mpi_comm.h"
+#include "core/progress.h"
+#include "core/random_stream.h"
+#include "core/version.h"
+#include "engine/vec_env.h"
+#include "policies/gae.h"
+#include "policies/learning_curve.h"
+#include "policies/network_policy.h"
+#include "policies/networks.h"
+#include "policies/ppo_trainer.h"
+#include "policies/running_stats.h"
+#include "policies/torch_runtime.h"
+#include "policies/training_log.h"
+#include "robots/robot.h"
+#include "terrains/terrain_grid.h"
+
+namespace unipoint {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+constexpr const char* kStateFile = "trainer_state.pt";
+constexpr const char* kPolicyFile = "policy.ckpt";
+constexpr const char* kLogFile = "log.csv";
+constexpr int kProprioInput = kProprioHistory * kProprioDim + kCommandDim;
+const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);
+
+// The fields stored per rollout step: the actor's and the critic's inputs.
+ObsFieldMask stored_fields(NetworkKind kind) {
+  return network_kind_info(kind).actor_fields | field_bit(ObsField::kProprioHistory) |
+         field_bit(ObsField::kCommand) | field_bit(ObsField::kPrivileged);
+}
+
+torch::Tensor& field_of(nets::TorchObs& t, ObsField f) {
+  switch (f) {
+    case ObsField::kProprioHistory: return t.proprio_history;
+    case ObsField::kCommand: return t.command;
+    case ObsField::kTokens: return t.tokens;
+    case ObsField::kTokenMask: return t.token_mask;
+    case ObsField::kHeightMap: return t.height_map;
+    case ObsField::kDepth: return t.depth;
+    case ObsField::kPrivileged: return t.privileged;
+  }
+  throw std::logic_error("field_of: unknown field");
+}
+
+// Everything a rollout stores, [T, N, ...] per tensor.
+struct Rollout {
+  std::vector<std::pair<ObsField, torch::Tensor>> obs;
+  torch::Tensor actions, log_prob, values, mean, log_std;
+  std::vector<float> rewards, values_flat;
+  std::vector<std::uint8_t> done;
+  std::array<double, kNumRewardTerms> reward_terms{};  // sum over steps and envs
+};
+
+std::vector<float> to_vector(const torch::Tensor& t) {
+  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous();
+  return std::vector<float>(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
+}
+
+torch::Tensor from_vector(const std::vector<float>& v) {
+  return torch::tensor(v, torch::kFloat32);
+}
+
+// Sum over ranks, in place, of a vector of doubles (statistics, stop flags).
+void sum_over_ranks(std::vector<double>* v) {
+  if (mpi::size() > 1) mpi::allreduce_sum(v->data(), v->size());
+}
+
+// Per-rank environment seed: rank 0 keeps the run seed, so a 1-rank run is the threaded run.
+std::uint64_t rank_seed(std::uint64_t seed, int rank) {
+  return rank == 0 ? seed : mix64(seed ^ (0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(rank)));
+}
+
+// Seeds of torch's generator for the draws of one iteration (sampling, minibatch order).
+std::uint64_t iteration_seed(std::uint64_t seed, int rank, int iteration, std::uint64_t purpose) {
+  return mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(rank)) ^
+               (static_cast<std::uint64_t>(iteration) << 8 | purpose));
+}
+
+// Global (all-rank) mean and M2 of one rollout batch, merged into `stats`.
+void merge_batch_stats(RunningStats* stats, const torch::Tensor& rows2d) {
+  RunningStats local(stats->dim());
+  const torch::Tensor c = rows2d.contiguous();
+  local.add_batch(std::span<const float>(c.data_ptr<float>(), static_cast<std::size_t>(c.numel())),
+                  static_cast<std::size_t>(c.size(0)));
+  const std::size_t d = stats->dim();
+  // pack count, count*mean, M2 + count*mean^2: sums over ranks give the global batch summary
+  std::vector<double> packed(1 + 2 * d);
+  packed[0] = local.count();
+  for (std::size_t j = 0; j < d; ++j) {
+    packed[1 + j] = local.count() * local.mean()[j];
+    packed[1 + d + j] = local.m2()[j] + local.count() * local.mean()[j] * local.mean()[j];
+  }
+  sum_over_ranks(&packed);
+  const double n = packed[0];
+  std::vector<double> mean(d), m2(d);
+  for (std::size_t j = 0; j < d; ++j) {
+    mean[j] = packed[1 + j] / n;
+    m2[j] = std::max(0.0, packed[1 + d + j] - n * mean[j] * mean[j]);
+  }
+  stats->merge(n, mean, m2);
+}
+
+nlohmann::json stats_to_json(const RunningStats& s) {
+  return {{"count", s.count()}, {"mean", s.mean()}, {"m2", s.m2()}};
+}
+
+void stats_from_json(const nlohmann::json& j, RunningStats* s) {
+  s->restore(j.at("count").get<double>(), j.at("mean").get<std::vector<double>>(),
+             j.at("m2").get<std::vector<double>>());
+}
+
+std::vector<std::string> log_columns() {
+  std::vector<std::string> c = {"iteration", "env_steps", "wall_time_s", "sim_s", "policy_s",
+                                "learn_s", "sim_steps_per_s", "train_steps_per_s",
+                                "mean_step_reward"};
+  for (int t = 0; t < kNumRewardTerms; ++t)
+    c.push_back("reward_" + std::string(reward_term_name(static_cast<RewardTerm>(t))));
+  for (const char* s : {"episodes", "mean_episode_return", "mean_episode_length_s", "success_rate",
+                        "fall_rate"})
+    c.push_back(s);
+  for (TerrainType t : kAllTerrainTypes) c.push_back("level_" + std::string(terrain_type_name(t)));
+  for (const char* s : {"mean_level", "surrogate_loss", "value_loss", "entropy", "approx_kl",
+                        "clip_fraction", "learning_rate", "action_std"})
+    c.push_back(s);
+  return c;
+}
+
+struct UpdateStats {
+  double surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0;
+};
+
+class Trainer {
+ public:
+  Trainer(const TrainConfig& config, const TrainOptions& options)
+      : config_(config), options_(options), rank_(mpi::rank()), ranks_(mpi::size()) {
+    set_torch_threads(config_.learn_threads);
+    const EnvConfig& env = config_.env;
+    const std::filesystem::path robot_yaml = env.robot_yaml.empty() ? default_robot_yaml() : env.robot_yaml;
+    robot_ = std::make_shared<const RobotAsset>(load_robot(robot_yaml));
+    TerrainGridOptions go;
+    go.seed = config_.seed;
+    grid_ = std::make_shared<const TerrainGrid>(go);
+    VecEnvConfig vc;
+    vc.num_envs = config_.num_envs;
+    vc.threads = config_.threads;
+    vc.run_seed = rank_seed(config_.seed, rank_);
+    vc.env = env;
+    vc.curriculum = config_.curriculum;
+    fields_ = stored_fields(config_.policy);
+    vc.fields = fields_;
+    venv_ = std::make_unique<VecEnv>(robot_, grid_, vc);
+    policy_ = std::make_unique<NetworkPolicy>(config_.network, config_.seed);
+    net_ = &policy_->module();
+    optimizer_ = std::make_unique<torch::optim::Adam>(
+        net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).betas({0.9, 0.999}));
+    learning_rate_ = config_.ppo.learning_rate;
+    proprio_stats_ = RunningStats(kProprioInput);
+    privileged_stats_ = RunningStats(kPrivilegedDim);
+    num_tokens_ = network_kind_info(config_.policy).num_tokens > 0
+                      ? network_kind_info(config_.policy).num_tokens : kNumTokens;
+  }
+
+  TrainSummary run() {
+    std::filesystem::create_directories(options_.out_dir);
+    if (options_.resume) {
+      load_state();
+    } else {
+      venv_->reset_all();
+    }
+    std::unique_ptr<TrainingLog> log;
+    if (rank_ == 0)
+      log = std::make_unique<TrainingLog>(options_.out_dir / kLogFile, log_columns(),
+                                          options_.resume ? iteration_ : 0);
+    venv_->write_observations(&obs_);
+    const Clock::time_point session_start = Clock::now();
+    const double wall_before = wall_time_s_;
+    ProgressReporter progress("train " + std::string(network_kind_info(config_.policy).name),
+                              static_cast<std::uint64_t>(std::max(0, config_.iterations - iteration_)),
+                              std::cerr, options_.progress && rank_ == 0 ? ProgressMode::kAuto
+                                                                         : ProgressMode::kSilent);
+    bool interrupted = false;
+    while (iteration_ < config_.iterations) {
+      LogRow row = iterate();
+      wall_time_s_ = wall_before + seconds_since(session_start);
+      row[2].second = wall_time_s_;
+      if (log) log->append(row);
+      ++iteration_;
+      progress.set_status(status_line(row));
+      progress.advance();
+      std::vector<double> stop{options_.stop_requested && options_.stop_requested->load() ? 1.0 : 0.0};
+      sum_over_ranks(&stop);
+      interrupted = stop[0] > 0;
+      const bool due = iteration_ % config_.checkpoint_every == 0 || iteration_ == config_.iterations;
+      if (due || interrupted) checkpoint();
+      if (interrupted) break;
+    }
+    progress.finish();
+    TrainSummary s;
+    s.iterations_done = iteration_;
+    s.env_steps = env_steps_;
+    s.wall_time_s = wall_time_s_;
+    s.interrupted = interrupted;
+    s.checkpoint = options_.out_dir / kPolicyFile;
+    return s;
+  }
+
+ private:
+  static std::string status_line(const LogRow& row) {
+    auto get = [&](const std::string& k) {
+      for (const auto& [name, v] : row)
+        if (name == k) return v;
+      return 0.0;
+    };
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "return %.2f, level %.2f, %.0f steps/s", get("mean_episode_return"),
+                  get("mean_level"), get("train_steps_per_s"));
+    return buf;
+  }
+
+  void apply_normalization() {
+    if (!config_.ppo.normalize_observations) return;
+    net_->set_normalization(from_vector(proprio_stats_.mean_float()),
+                            from_vector(proprio_stats_.std_for_normalization()),
+                            from_vector(privileged_stats_.mean_float()),
+                            from_vector(privileged_stats_.std_for_normalization()));
+  }
+
+  // One PPO iteration: rollout, advantages, update. Returns the log row.
+  LogRow iterate() {
+    const int T = config_.ppo.steps_per_env;
+    const int N = venv_->num_envs();
+    const Clock::time_point t0 = Clock::now();
+    double policy_s = 0;
+    Rollout ro;
+    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, rank_, iteration_, 1));
+    std::vector<float> actions_flat;
+    std::vector<std::uint8_t> forward_command(static_cast<std::size_t>(N), 0);
+    double episodes = 0, episode_return = 0, episode_length = 0, successes = 0, falls = 0;
+    double forward_episodes = 0;
+    std::vector<torch::Tensor> actions, log_probs, values, means, log_stds;
+    std::vector<std::vector<torch::Tensor>> obs_steps(kNumObsFields);
+    for (int t = 0; t < T; ++t) {
+      const Clock::time_point p0 = Clock::now();
+      nets::TorchObs o = nets::to_torch(obs_, fields_, num_tokens_);
+      for (int f = 0; f < kNumObsFields; ++f)
+        if (fields_ & (1u << f)) obs_steps[static_cast<std::size_t>(f)].push_back(field_of(o, static_cast<ObsField>(f)).clone());
+      torch::Tensor a, lp, v, mean, log_std;
+      {
+        torch::NoGradGuard no_grad;
+        const nets::ActorOutput out = net_->actor(o);
+        v = net_->critic(o).squeeze(1);
+        const torch::Tensor eps = torch::randn({N, kNumActions}, gen);
+        a = out.mean + out.log_std.exp() * eps;
+        lp = (-0.5 * eps * eps - out.log_std - kHalfLog2Pi).sum(1);
+        mean = out.mean;
+        log_std = out.log_std;
+      }
+      if (!torch::isfinite(a).all().item<bool>())
+        throw TrainingDiverged("iteration " + std::to_string(iteration_) +
+                               ": the policy produced a non-finite action");
+      actions.push_back(a);
+      log_probs.push_back(lp);
+      values.push_back(v);
+      means.push_back(mean);
+      log_stds.push_back(log_std);
+      actions_flat = to_vector(a);
+      policy_s += seconds_since(p0);
+      // the command of the episode each env is in (a done env is reset inside step())
+      for (int e = 0; e < N; ++e) forward_command[static_cast<std::size_t>(e)] = venv_->env(e).command().x() > 0;
+      const VecStepResult& r = venv_->step(actions_flat);
+      const std::vector<float> v_now = to_vector(v);
+      for (int e = 0; e < N; ++e) {
+        float reward = r.reward[static_cast<std::size_t>(e)];
+        // a time-out is a truncation, not a terminal state: credit the value of continuing
+        if (r.timeout[static_cast<std::size_t>(e)])
+          reward += static_cast<float>(config_.ppo.gamma) * v_now[static_cast<std::size_t>(e)];
+        ro.rewards.push_back(reward);
+        ro.done.push_back(r.done[static_cast<std::size_t>(e)]);
+        for (int k = 0; k < kNumRewardTerms; ++k) ro.reward_terms[static_cast<std::size_t>(k)] += r.reward_terms[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)];
+        if (r.done[static_cast<std::size_t>(e)]) {
+          const EpisodeStats& es = venv_->last_episode(e);
+          episodes += 1;
+          episode_return += es.reward_total;
+          episode_length += es.steps * config_.env.control_dt_s();
+          // success counts only under a forward command: the tracks are laid out along +x
+          forward_episodes += forward_command[static_cast<std::size_t>(e)];
+          successes += es.crossed_goal && forward_command[static_cast<std::size_t>(e)] ? 1 : 0;
+          falls += r.termination[static_cast<std::size_t>(e)] == Termination::kFall ? 1 : 0;
+        }
+      }
+      venv_->write_observations(&obs_);
+    }
+    torch::Tensor last_values;
+    {
+      torch::NoGradGuard no_grad;
+      last_values = net_->critic(nets::to_torch(obs_, fields_, num_tokens_)).squeeze(1);
+    }
+    const double sim_s = seconds_since(t0);
+    const std::int64_t B = static_cast<std::int64_t>(T) * N;
+    ro.actions = torch::stack(actions).reshape({B, kNumActions});
+    ro.log_prob = torch::stack(log_probs).reshape({B});
+    ro.values = torch::stack(values).reshape({B});
+    ro.mean = torch::stack(means).reshape({B, kNumActions});
+    ro.log_std = torch::stack(log_stds).reshape({B, kNumActions});
+    for (int f = 0; f < kNumObsFields; ++f) {
+      if (!(fields_ & (1u << f))) continue;
+      const torch::Tensor s = torch::stack(obs_steps[static_cast<std::size_t>(f)]);
+      std::vector<std::int64_t> shape{B};
+      for (std::int64_t d = 2; d < s.dim(); ++d) shape.push_back(s.size(d));
+      ro.obs.emplace_back(static_cast<ObsField>(f), s.reshape(shape));
+    }
+    const AdvantageBatch adv = compute_gae(ro.rewards, to_vector(ro.values), ro.done,
+                                           to_vector(last_values), T, N, config_.ppo.gamma,
+                                           config_.ppo.gae_lambda);
+
+    const Clock::time_point l0 = Clock::now();
+    const UpdateStats us = update(ro, adv);
+    // normalization follows the data after the update, so an iteration's rollout and update
+    // see the same normalization (the probability ratio starts at exactly 1)
+    if (config_.ppo.normalize_observations) {
+      for (const auto& [f, t] : ro.obs) {
+        if (f == ObsField::kPrivileged) merge_batch_stats(&privileged_stats_, t);
+      }
+      merge_batch_stats(&proprio_stats_, torch::cat({obs_of(ro, ObsField::kProprioHistory).reshape({B, -1}),
+                                                     obs_of(ro, ObsField::kCommand)}, 1));
+      apply_normalization();
+    }
+    const double learn_s = seconds_since(l0);
+    env_steps_ += B * ranks_;
+
+    // statistics over all ranks
+    std::vector<double> sums{episodes, episode_return, episode_length, successes, falls,
+                             forward_episodes};
+    for (double x : ro.reward_terms) sums.push_back(x);
+    for (TerrainType type : kAllTerrainTypes) {
+      double level_sum = 0, count = 0;
+      for (int e = 0; e < N; ++e)
+        if (venv_->curriculum().type(e) == type) {
+          level_sum += venv_->curriculum().level(e);
+          count += 1;
+        }
+      sums.push_back(level_sum);
+      sums.push_back(count);
+    }
+    sum_over_ranks(&sums);
+    const double total_steps = static_cast<double>(B) * ranks_;
+    LogRow row;
+    row.emplace_back("iteration", iteration_);
+    row.emplace_back("env_steps", static_cast<double>(env_steps_));
+    row.emplace_back("wall_time_s", 0.0);  // set by the caller
+    row.emplace_back("sim_s", sim_s);
+    row.emplace_back("policy_s", policy_s);
+    row.emplace_back("learn_s", learn_s);
+    row.emplace_back("sim_steps_per_s", total_steps / std::max(1e-9, sim_s));
+    row.emplace_back("train_steps_per_s", total_steps / std::max(1e-9, sim_s + learn_s));
+    double step_reward = 0;
+    for (int k = 0; k < kNumRewardTerms; ++k) step_reward += sums[6 + static_cast<std::size_t>(k)];
+    row.emplace_back("mean_step_reward", step_reward / total_steps);
+    for (int k = 0; k < kNumRewardTerms; ++k)
+      row.emplace_back("reward_" + std::string(reward_term_name(static_cast<RewardTerm>(k))),
+                       sums[6 + static_cast<std::size_t>(k)] / total_steps);
+    const double n_ep = sums[0];
+    auto per_episode = [&](double x) { return n_ep > 0 ? x / n_ep : std::nan(""); };
+    row.emplace_back("episodes", n_ep);
+    row.emplace_back("mean_episode_return", per_episode(sums[1]));
+    row.emplace_back("mean_episode_length_s", per_episode(sums[2]));
+    row.emplace_back("success_rate", sums[5] > 0 ? sums[3] / sums[5] : std::nan(""));
+    row.emplace_back("fall_rate", per_episode(sums[4]));
+    double all_levels = 0, all_count = 0;
+    std::size_t k = 6 + kNumRewardTerms;
+    for (TerrainType type : kAllTerrainTypes) {
+      const double level_sum = sums[k++], count = sums[k++];
+      row.emplace_back("level_" + std::string(terrain_type_name(type)), count > 0 ? level_sum / count : std::nan(""));
+      all_levels += level_sum;
+      all_count += count;
+    }
+    row.emplace_back("mean_level", all_levels / all_count);
+    row.emplace_back("surrogate_loss", us.surrogate);
+    row.emplace_back("value_loss", us.value);
+    row.emplace_back("entropy", us.entropy);
+    row.emplace_back("approx_kl", us.kl);
+    row.emplace_back("clip_fraction", us.clip_fraction);
+    row.emplace_back("learning_rate", learning_rate_);
+    row.emplace_back("action_std", ro.log_std.exp().mean().item<double>());
+    return row;
+  }
+
+  static const torch::Tensor& obs_of(const Rollout& ro, ObsField f) {
+    for (const auto& [field, t] : ro.obs)
+      if (field == f) return t;
+    throw std::logic_error("rollout holds no field " + std::string(obs_field_name(f)));
+  }
+
+  // Averages the gradients over ranks (sum, then divide).
+  void allreduce_gradients() {
+    if (ranks_ == 1) return;
+    std::vector<torch::Tensor> grads;
+    for (auto& p : net_->parameters())
+      if (p.grad().defined()) grads.push_back(p.grad().reshape({-1}));
+    torch::Tensor flat = torch::cat(grads).contiguous();
+    mpi::allreduce_sum(flat.data_ptr<float>(), static_cast<std::size_t>(flat.numel()));
+    flat.div_(static_cast<double>(ranks_));
+    std::int64_t offset = 0;
+    for (auto& p : net_->parameters()) {
+      if (!p.grad().defined()) continue;
+      const std::int64_t n = p.grad().numel();
+      p.grad().copy_(flat.slice(0, offset, offset + n).view_as(p.grad()));
+      offset += n;
+    }
+  }
+
+  UpdateStats update(const Rollout& ro, const AdvantageBatch& adv_batch) {
+    const PpoConfig& ppo = config_.ppo;
+    const std::int64_t B = ro.actions.size(0);
+    torch::Tensor advantages = from_vector(adv_batch.advantages);
+    const torch::Tensor returns = from_vector(adv_batch.returns);
+    if (ppo.normalize_advantages) {
+      std::vector<double> m{static_cast<double>(B), advantages.sum().item<double>(),
+                            (advantages * advantages).sum().item<double>()};
+      sum_over_ranks(&m);
+      const double mean = m[1] / m[0];
+      const double std = std::sqrt(std::max(0.0, m[2] / m[0] - mean * mean));
+      advantages = (advantages - mean) / (std + 1e-8);
+    }
+    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, 0, iteration_, 2));
+    const std::int64_t mb_size = B / ppo.minibatches;
+    UpdateStats s;
+    int updates = 0;
+    net_->train();
+    for (int epoch = 0; epoch < ppo.epochs; ++epoch) {
+      const torch::Tensor perm = torch::randperm(B, gen, torch::kLong);
+      for (int mb = 0; mb < ppo.minibatches; ++mb) {
+        const torch::Tensor idx = perm.slice(0, mb * mb_size, (mb + 1) * mb_size);
+        nets::TorchObs o;
+        o.batch = mb_size;
+        for (const auto& [f, t] : ro.obs) field_of(o, f) = t.index_select(0, idx);
+        const nets::ActorOutput out = net_->actor(o);
+        const torch::Tensor value = net_->critic(o).squeeze(1);
+        const torch::Tensor a = ro.actions.index_select(0, idx);
+        const torch::Tensor old_lp = ro.log_prob.index_select(0, idx);
+        const torch::Tensor old_v = ro.values.index_select(0, idx);
+        const torch::Tensor old_mean = ro.mean.index_select(0, idx);
+        const torch::Tensor old_log_std = ro.log_std.index_select(0, idx);
+        const torch::Tensor A = advantages.index_select(0, idx);
+        const torch::Tensor R = returns.index_select(0, idx);
+        const torch::Tensor z = (a - out.mean) * (-out.log_std).exp();
+        const torch::Tensor lp = (-0.5 * z * z - out.log_std - kHalfLog2Pi).sum(1);
+        const torch::Tensor entropy = (out.log_std + 0.5 + kHalfLog2Pi).sum(1).mean();
+        double kl = 0;
+        {
+          torch::NoGradGuard no_grad;
+          const torch::Tensor var = (2 * out.log_std).exp();
+          kl = (out.log_std - old_log_std +
+                ((2 * old_log_std).exp() + (old_mean - out.mean).pow(2)) / (2 * var) - 0.5)
+                   .sum(1).mean().item<double>();
+        }
+        if (ppo.schedule == LearningRateSchedule::kAdaptive) {
+          std::vector<double> k{kl};
+          sum_over_ranks(&k);
+          const double global_kl = k[0] / ranks_;
+          if (global_kl > 2.0 * ppo.desired_kl) learning_rate_ = std::max(ppo.min_learning_rate, learning_rate_ / 1.5);
+          else if (global_kl < 0.5 * ppo.desired_kl && global_kl > 0)
+            learning_rate_ = std::min(ppo.max_learning_rate, learning_rate_ * 1.5);
+          for (auto& group : optimizer_->param_groups())
+            static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
+        }
+        const torch::Tensor ratio = (lp - old_lp).exp();
+        const torch::Tensor surrogate =
+            -torch::min(ratio * A, ratio.clamp(1 - ppo.clip_range, 1 + ppo.clip_range) * A).mean();
+        torch::Tensor value_loss;
+        if (ppo.clip_value_loss) {
+          const torch::Tensor clipped = old_v + (value - old_v).clamp(-ppo.clip_range, ppo.clip_range);
+          value_loss = torch::max((value - R).pow(2), (clipped - R).pow(2)).mean();
+        } else {
+          value_loss = (value - R).pow(2).mean();
+        }
+        const torch::Tensor loss = surrogate + ppo.value_loss_coef * value_loss - ppo.entropy_coef * entropy;
+        const double loss_value = loss.item<double>();
+        if (!std::isfinite(loss_value))
+          throw TrainingDiverged("iteration " + std::to_string(iteration_) + ", epoch " +
+                                 std::to_string(epoch) + ": the loss is " + std::to_string(loss_value) +
+                                 " (surrogate " + std::to_string(surrogate.item<double>()) +
+                                 ", value " + std::to_string(value_loss.item<double>()) + ")");
+        optimizer_->zero_grad();
+        loss.backward();
+        allreduce_gradients();
+        torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
+        optimizer_->step();
+        s.surrogate += surrogate.item<double>();
+        s.value += value_loss.item<double>();
+        s.entropy += entropy.item<double>();
+        s.kl += kl;
+        s.clip_fraction += ((ratio - 1.0).abs() > ppo.clip_range).to(torch::kFloat32).mean().item<double>();
+        ++updates;
+      }
+    }
+    net_->eval();
+    for (const auto& p : net_->parameters())
+      if (!torch::isfinite(p).all().item<bool>())
+        throw TrainingDiverged("iteration " + std::to_string(iteration_) +
+                               ": a weight became non-finite after the update");
+    s.surrogate /= updates;
+    s.value /= updates;
+    s.entropy /= updates;
+    s.kl /= updates;
+    s.clip_fraction /= updates;
+    return s;
+  }
+
+  // ---- checkpoints ----------------------------------------------------------------------------
+
+  nlohmann::json venv_state_json() const {
+    const VecEnv::ResumeState st = venv_->resume_state();
+    return {{"next_episode", st.next_episode}, {"level", st.level}};
+  }
+
+  CheckpointMeta checkpoint_meta() const {
+    CheckpointMeta m;
+    m.steps = env_steps_;
+    m.wall_time_s = wall_time_s_;
+    m.machine = machine_description() + (ranks_ > 1 ? ", " + std::to_string(ranks_) + " MPI ranks" : "");
+    m.seed = config_.seed;
+    m.git_commit = build_info().git_commit;
+    return m;
+  }
+
+  // Saves the state (rank 0 writes; every rank's environment state is gathered to it), then
+  // starts every environment's next episode.
+  void checkpoint() {
+    const std::vector<std::string> per_rank = mpi::gather_strings_to_root(venv_state_json().dump());
+    if (rank_ == 0) {
+      nlohmann::json state = {
+          {"format", "unipoint-trainer-state-1"},
+          {"policy", std::string(network_kind_info(config_.policy).name)},
+          {"iteration", iteration_},
+          {"env_steps", env_steps_},
+          {"wall_time_s", wall_time_s_},
+          {"learning_rate", learning_rate_},
+          {"ranks", ranks_},
+          {"num_envs", config_.num_envs},
+          {"proprio_stats", stats_to_json(proprio_stats_)},
+          {"privileged_stats", stats_to_json(privileged_stats_)},
+      };
+      nlohmann::json envs = nlohmann::json::array();
+      for (const std::string& s : per_rank) envs.push_back(nlohmann::json::parse(s));
+      state["envs"] = envs;
+      torch::serialize::OutputArchive archive;
+      archive.write("state", c10::IValue(state.dump()));
+      torch::serialize::OutputArchive model, optim;
+      net_->save(model);
+      optimizer_->save(optim);
+      archive.write("model", model);
+      archive.write("optimizer", optim);
+      {
+        AtomicFileWriter w(options_.out_dir / kStateFile);
+        archive.save_to(w.stream());
+        w.commit();
+      }
+      policy_->save_checkpoint(options_.out_dir / kPolicyFile, checkpoint_meta());
+      if (iteration_ % config_.keep_snapshot_every == 0) {
+        std::filesystem::create_directories(options_.out_dir / "snapshots");
+        char name[64];
+        std::snprintf(name, sizeof name, "policy_iter_%06d.ckpt", iteration_);
+        policy_->save_checkpoint(options_.out_dir / "snapshots" / name, checkpoint_meta());
+      }
+      write_learning_curve(options_.out_dir / kLogFile, options_.out_dir / "learning_curve.svg");
+      TrainingCard card;
+      card.policy = std::string(network_kind_info(config_.policy).name);
+      card.iterations = iteration_;
+      card.env_steps = env_steps_;
+      card.wall_time_s = wall_time_s_;
+      card.machine = checkpoint_meta().machine;
+      card.seed = config_.seed;
+      card.num_envs = config_.num_envs * ranks_;
+      card.threads = config_.threads;
+      card.git_commit = build_info().git_commit;
+      for (TerrainType t : kAllTerrainTypes) card.level_histograms.push_back(venv_->curriculum().level_histogram(t));
+      write_training_card(options_.out_dir, card);
+    }
+    mpi::barrier();
+    venv_->restart_all();
+    venv_->write_observations(&obs_);
+  }
+
+  void load_state() {
+    const std::filesystem::path path = options_.out_dir / kStateFile;
+    if (!std::filesystem::exists(path))
+      throw std::runtime_error("--resume " + options_.out_dir.string() + ": no " + kStateFile +
+                               " (the run never reached a checkpoint, or this is not a run folder)");
+    torch::serialize::InputArchive archive;
+    try {
+      archive.load_from(path.string());
+    } catch (const c10::Error& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': cannot be read (" +
+                               e.msg().substr(0, e.msg().find('\n')) + ")");
+    }
+    c10::IValue value;
+    if (!archive.try_read("state", value) || !value.isString())
+      throw std::runtime_error("trainer state '" + path.string() + "': no 'state' entry");
+    nlohmann::json st;
+    try {
+      st = nlohmann::json::parse(value.toStringRef());
+      const std::string policy = st.at("policy").get<std::string>();
+      if (policy != network_kind_info(config_.policy).name)
+        throw std::runtime_error("field 'policy' is '" + policy + "', this run trains '" +
+                                 std::string(network_kind_info(config_.policy).name) + "'");
+      if (st.at("ranks").get<int>() != ranks_)
+        throw std::runtime_error("field 'ranks' is " + std::to_string(st.at("ranks").get<int>()) +
+                                 ": resume with the same number of MPI ranks (" +
+                                 std::to_string(ranks_) + " now)");
+      if (st.at("num_envs").get<int>() != config_.num_envs)
+        throw std::runtime_error("field 'num_envs' is " + std::to_string(st.at("num_envs").get<int>()) +
+                                 ", the configuration says " + std::to_string(config_.num_envs));
+      iteration_ = st.at("iteration").get<int>();
+      env_steps_ = st.at("env_steps").get<std::int64_t>();
+      wall_time_s_ = st.at("wall_time_s").get<double>();
+      learning_rate_ = st.at("learning_rate").get<double>();
+      stats_from_json(st.at("proprio_stats"), &proprio_stats_);
+      stats_from_json(st.at("privileged_stats"), &privileged_stats_);
+      const nlohmann::json& mine = st.at("envs").at(static_cast<std::size_t>(rank_));
+      VecEnv::ResumeState rs;
+      rs.next_episode = mine.at("next_episode").get<std::vector<std::uint64_t>>();
+      rs.level = mine.at("level").get<std::vector<int>>();
+      torch::serialize::InputArchive model, optim;
+      archive.read("model", model);
+      archive.read("optimizer", optim);
+      net_->load(model);
+      optimizer_->load(optim);
+      for (auto& group : optimizer_->param_groups())
+        static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
+      venv_->restore_and_restart(rs);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
+    } catch (const c10::Error& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': weights or optimizer do not fit (" +
+                               e.msg().substr(0, e.msg().find('\n')) + ")");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': " + e.what());
+    }
+  }
+
+  TrainConfig config_;
+  TrainOptions options_;
+  int rank_, ranks_;
+  std::shared_ptr<const RobotAsset> robot_;
+  std::shared_ptr<const TerrainGrid> grid_;
+  ObsFieldMask fields_ = 0;
+  int num_tokens_ = kNumTokens;
+  std::unique_ptr<VecEnv> venv_;
+  std::unique_ptr<NetworkPolicy> policy_;
+  nets::ActorCriticImpl* net_ = nullptr;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  double learning_rate_ = 0;
+  RunningStats proprio_stats_, privileged_stats_;
+  Observation obs_;
+  int iteration_ = 0;
+  std::int64_t env_steps_ = 0;
+  double wall_time_s_ = 0;
+};
+
+}  // namespace
+
+TrainSummary run_training(const TrainConfig& config, const TrainOptions& options) {
+  Trainer trainer(config, options);
+  return trainer.run();
+}
+
+}  // namespace unipoint

@@ -1,0 +1,58 @@
+#pragma once
+// PPO training of the built-in networks (`unipoint train`), torch-free header.
+//
+// A run lives in one folder:
+//   config.yaml        the configuration it was started with (as given; "{}" for the defaults)
+//   run.json           policy kind and command-line overrides, so --resume rebuilds the same run
+//   log.csv            one row per PPO iteration (training_log.h lists the columns)
+//   trainer_state.pt   weights, Adam state, normalization statistics, curriculum levels and
+//                      episode counters: everything --resume needs to continue exactly
+//   policy.ckpt        the latest weights as a network checkpoint (`unipoint bench --policy
+//                      NAME=ckpt:DIR/policy.ckpt`); snapshots/policy_iter_N.ckpt every
+//                      keep_snapshot_every iterations
+//   training_card.md   steps, wall time, machine, seed, curriculum levels, learning curve
+//   learning_curve.svg episode return and mean terrain level over environment steps
+//
+// Exact resume: every random draw of an iteration comes from streams keyed by (seed, iteration)
+// or by (seed, env, episode), and at every checkpoint all environments start their next episode
+// (the interrupted episodes are cut as time-outs, value-bootstrapped), so no simulator state has to
+// be saved. An uninterrupted run does the same cut at the same iterations, which is what makes
+// "stop at a checkpoint, resume" byte-identical to not stopping.
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "policies/train_config.h"
+
+namespace unipoint {
+
+struct TrainOptions {
+  std::filesystem::path out_dir;
+  bool resume = false;
+  bool progress = true;                             // progress bar / periodic lines
+  const std::atomic<bool>* stop_requested = nullptr;  // set by SIGINT/SIGTERM: checkpoint, stop
+};
+
+struct TrainSummary {
+  int iterations_done = 0;  // in total, including those of earlier (resumed) sessions
+  std::int64_t env_steps = 0;
+  double wall_time_s = 0;   // in total
+  bool interrupted = false;
+  std::filesystem::path checkpoint;  // policy.ckpt
+};
+
+// Thrown when a loss or a weight becomes NaN/inf; the last good checkpoint stays on disk.
+class TrainingDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Trains until config.iterations iterations are done in total (continuing the run in out_dir
+// with options.resume), checkpointing every config.checkpoint_every iterations and when
+// *stop_requested becomes true.
+TrainSummary run_training(const TrainConfig& config, const TrainOptions& options);
+
+}  // namespace unipoint

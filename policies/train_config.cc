@@ -1,0 +1,125 @@
+#include "policies/train_config.h"
+
+#include <stdexcept>
+
+namespace unipoint {
+namespace {
+
+// Fails at `key` of `map` when present, else at the map itself (a default that a sibling key
+// made invalid).
+[[noreturn]] void fail_at(const ConfigNode& map, std::string_view key, std::string_view message) {
+  if (auto n = map.find(key)) n->fail(message);
+  map.fail(std::string(key) + ": " + std::string(message));
+}
+
+LearningRateSchedule schedule_from_node(const ConfigNode& n) {
+  const std::string s = n.as<std::string>();
+  if (s == "fixed") return LearningRateSchedule::kFixed;
+  if (s == "adaptive") return LearningRateSchedule::kAdaptive;
+  n.fail("expected 'fixed' or 'adaptive', got '" + s + "'");
+}
+
+PpoConfig read_ppo_config(const ConfigNode& node) {
+  PpoConfig c;
+  MapReader r(node);
+  r.read("learning_rate", &c.learning_rate);
+  if (auto n = r.child("schedule")) c.schedule = schedule_from_node(*n);
+  r.read("desired_kl", &c.desired_kl);
+  r.read("min_learning_rate", &c.min_learning_rate);
+  r.read("max_learning_rate", &c.max_learning_rate);
+  r.read("gamma", &c.gamma);
+  r.read("gae_lambda", &c.gae_lambda);
+  r.read("clip_range", &c.clip_range);
+  r.read("grad_norm_cap", &c.grad_norm_cap);
+  r.read("entropy_coef", &c.entropy_coef);
+  r.read("value_loss_coef", &c.value_loss_coef);
+  r.read("clip_value_loss", &c.clip_value_loss);
+  r.read("steps_per_env", &c.steps_per_env);
+  r.read("minibatches", &c.minibatches);
+  r.read("epochs", &c.epochs);
+  r.read("normalize_advantages", &c.normalize_advantages);
+  r.read("normalize_observations", &c.normalize_observations);
+  r.finish();
+  auto check = [&](bool ok, const char* key, const char* expected) {
+    if (!ok) fail_at(node, key, expected);
+  };
+  check(c.learning_rate > 0, "learning_rate", "expected a learning rate > 0");
+  check(c.gamma > 0 && c.gamma <= 1, "gamma", "expected gamma in (0, 1]");
+  check(c.gae_lambda >= 0 && c.gae_lambda <= 1, "gae_lambda", "expected lambda in [0, 1]");
+  check(c.clip_range > 0, "clip_range", "expected a clip range > 0");
+  check(c.steps_per_env >= 1, "steps_per_env", "expected at least 1 step per environment");
+  check(c.minibatches >= 1, "minibatches", "expected at least 1 minibatch");
+  check(c.epochs >= 1, "epochs", "expected at least 1 epoch");
+  return c;
+}
+
+}  // namespace
+
+std::string_view learning_rate_schedule_name(LearningRateSchedule s) {
+  return s == LearningRateSchedule::kFixed ? "fixed" : "adaptive";
+}
+
+TrainConfig default_train_config(NetworkKind policy) {
+  TrainConfig c;
+  c.policy = policy;
+  finalize_train_config(&c);
+  return c;
+}
+
+void finalize_train_config(TrainConfig* c) {
+  c->network.kind = c->policy;
+  const ObsFieldMask f = network_kind_info(c->policy).actor_fields;
+  c->env.simulate_sensors =
+      (f & (field_bit(ObsField::kTokens) | field_bit(ObsField::kDepth))) != 0;
+}
+
+TrainConfig read_train_config(const ConfigNode& node) {
+  TrainConfig c;
+  MapReader r(node);
+  if (auto n = r.child("policy")) {
+    try {
+      c.policy = network_kind_from_name(n->as<std::string>());
+    } catch (const std::runtime_error& e) {
+      n->fail(e.what());
+    }
+  }
+  r.read("seed", &c.seed);
+  r.read("num_envs", &c.num_envs);
+  r.read("threads", &c.threads);
+  r.read("learn_threads", &c.learn_threads);
+  r.read("iterations", &c.iterations);
+  r.read("checkpoint_every", &c.checkpoint_every);
+  r.read("keep_snapshot_every", &c.keep_snapshot_every);
+  if (auto n = r.child("network")) {
+    MapReader nr(*n);
+    if (auto m = nr.child("log_std_mode")) {
+      const std::string s = m->as<std::string>();
+      if (s == "state_independent") c.network.log_std = LogStdMode::kStateIndependent;
+      else if (s == "state_dependent") c.network.log_std = LogStdMode::kStateDependent;
+      else m->fail("expected 'state_independent' or 'state_dependent', got '" + s + "'");
+    }
+    nr.read("init_log_std", &c.network.init_log_std);
+    nr.finish();
+  }
+  if (auto n = r.child("ppo")) c.ppo = read_ppo_config(*n);
+  if (auto n = r.child("env")) c.env = read_env_config(*n);
+  if (auto n = r.child("curriculum")) {
+    MapReader cr(*n);
+    cr.read("max_initial_level", &c.curriculum.max_initial_level);
+    cr.finish();
+    if (c.curriculum.max_initial_level < 0 || c.curriculum.max_initial_level >= kNumLevels)
+      fail_at(*n, "max_initial_level", "expected a level in [0, 9]");
+  }
+  r.finish();
+  if (c.num_envs < 1) fail_at(node, "num_envs", "expected at least 1 environment");
+  if (c.threads < 1) fail_at(node, "threads", "expected at least 1 thread");
+  if (c.learn_threads < 1) fail_at(node, "learn_threads", "expected at least 1 thread");
+  if (c.iterations < 1) fail_at(node, "iterations", "expected at least 1 iteration");
+  if (c.checkpoint_every < 1) fail_at(node, "checkpoint_every", "expected at least 1 iteration");
+  if (c.ppo.minibatches > c.num_envs * c.ppo.steps_per_env)
+    fail_at(node, "ppo", "more minibatches than samples per iteration");
+  finalize_train_config(&c);
+  return c;
+}
+
+}  // namespace unipoint

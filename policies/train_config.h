@@ -1,0 +1,78 @@
+#pragma once
+// Configuration of a PPO training run (`unipoint train`). Every default is the paper's value
+// (../shared/reference/paper_ppo.csv, copied to benchmarks/reference/paper_ppo.csv) except the
+// environment count, which is the paper's 4096 scaled to a CPU machine and documented below.
+// Torch-free: the CLI reads it, only policies/ppo_trainer.cc acts on it.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "core/config_yaml.h"
+#include "engine/env_config.h"
+#include "policies/network_kind.h"
+#include "terrains/curriculum.h"
+
+namespace unipoint {
+
+enum class LearningRateSchedule {
+  kFixed,     // Adam at learning_rate throughout (the paper's table)
+  kAdaptive,  // rsl_rl's rule: divide by 1.5 when KL > 2 x desired_kl, multiply when < desired/2
+};
+
+struct PpoConfig {
+  double learning_rate = 3e-4;
+  LearningRateSchedule schedule = LearningRateSchedule::kFixed;
+  double desired_kl = 0.01;  // adaptive schedule only
+  double min_learning_rate = 1e-5;
+  double max_learning_rate = 1e-2;
+  double gamma = 0.99;
+  double gae_lambda = 0.95;
+  double clip_range = 0.2;
+  double grad_norm_cap = 1.0;
+  double entropy_coef = 0.005;
+  double value_loss_coef = 1.0;
+  bool clip_value_loss = true;  // PPO2's clipped value target, as rsl_rl
+  int steps_per_env = 24;
+  int minibatches = 4;
+  int epochs = 5;
+  bool normalize_advantages = true;  // per minibatch
+  // running mean / std of the actor's proprio input and the critic's privileged vector, updated
+  // from every rollout and stored in the network (identity for an untrained one)
+  bool normalize_observations = true;
+};
+
+struct TrainConfig {
+  NetworkKind policy = NetworkKind::kBlind;
+  NetworkConfig network;
+  std::uint64_t seed = 1;
+  // The paper trains 4096 environments on a GPU; a 2-core machine affords far fewer per update.
+  int num_envs = 64;
+  int threads = 2;          // simulation threads
+  // torch intra-op threads of the policy forward and the PPO update. 1 keeps the weights
+  // independent of every thread count: measured here, 2 torch threads already change the low
+  // bits of a batch-32 forward (OpenBLAS blocks differently), and on this 2-core machine they
+  // made the update 16x slower while the simulation threads were busy. More are allowed for a
+  // many-core machine that accepts thread-dependent bits.
+  int learn_threads = 1;
+  int iterations = 1500;    // a run stops after this many PPO iterations in total
+  int checkpoint_every = 50;  // iterations; also at SIGINT/SIGTERM and at the end
+  int keep_snapshot_every = 500;  // iterations whose checkpoint is kept as a numbered file
+  PpoConfig ppo;
+  EnvConfig env;
+  CurriculumConfig curriculum;
+};
+
+// Reads {policy, seed, num_envs, threads, iterations, checkpoint_every, keep_snapshot_every,
+// network: {log_std_mode, init_log_std}, ppo: {...}, env: {...read_env_config},
+// curriculum: {max_initial_level}}. Unknown keys are errors naming the file and key.
+TrainConfig read_train_config(const ConfigNode& node);
+// The defaults of the unified recipe for `policy` (environment sensors follow the policy's inputs).
+TrainConfig default_train_config(NetworkKind policy);
+// Sets what follows from the policy kind: sensors are simulated only for policies that read
+// tokens or depth images. Called after every read.
+void finalize_train_config(TrainConfig* config);
+
+std::string_view learning_rate_schedule_name(LearningRateSchedule s);
+
+}  // namespace unipoint

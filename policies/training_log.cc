@@ -1,0 +1,120 @@
+#include "policies/training_log.h"
+
+#include <cerrno>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/atomic_file.h"
+
+namespace unipoint {
+namespace {
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  for (std::string cell; std::getline(ss, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+std::string join(const std::vector<std::string>& cells) {
+  std::string s;
+  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on const char* + std::string
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) s += ',';
+    s += cells[i];
+  }
+  return s;
+}
+
+}  // namespace
+
+std::string format_log_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> columns,
+                         long keep_through_iteration)
+    : path_(std::move(path)), columns_(std::move(columns)) {
+  const std::string header = join(columns_);
+  if (std::filesystem::exists(path_)) {
+    std::istringstream in(read_file(path_));
+    std::string first;
+    std::getline(in, first);
+    if (first != header)
+      throw std::runtime_error("training log '" + path_.string() +
+                               "': its header differs from this build's columns (a log of another "
+                               "version); move it away or start a new run folder");
+    std::string kept = first + "\n";
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty()) continue;
+      const long iteration = std::strtol(line.c_str(), nullptr, 10);
+      // a torn last line (crash mid-write) has fewer cells: drop it with the later rows
+      if (keep_through_iteration >= 0 &&
+          (iteration > keep_through_iteration || split_csv_line(line).size() != columns_.size()))
+        continue;
+      kept += line + "\n";
+    }
+    write_file_atomic(path_, kept);
+  } else {
+    write_file_atomic(path_, header + "\n");
+  }
+  file_ = std::fopen(path_.c_str(), "a");
+  if (!file_)
+    throw std::runtime_error("training log '" + path_.string() + "': cannot open for appending (" +
+                             std::strerror(errno) + ")");
+}
+
+TrainingLog::~TrainingLog() {
+  if (file_) std::fclose(file_);
+}
+
+void TrainingLog::append(const LogRow& row) {
+  if (row.size() != columns_.size())
+    throw std::logic_error("training log: row has " + std::to_string(row.size()) + " cells, " +
+                           std::to_string(columns_.size()) + " columns");
+  std::string line;
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    if (row[i].first != columns_[i])
+      throw std::logic_error("training log: cell " + std::to_string(i) + " is '" + row[i].first +
+                             "', column '" + columns_[i] + "'");
+    if (i) line += ',';
+    line += format_log_number(row[i].second);
+  }
+  line += "\n";
+  if (std::fputs(line.c_str(), file_) < 0 || std::fflush(file_) != 0)
+    throw std::runtime_error("training log '" + path_.string() + "': write failed (" +
+                             std::strerror(errno) + ")");
+}
+
+std::size_t LogTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return i;
+  throw std::runtime_error("training log '" + source + "': no column '" + name + "'");
+}
+
+LogTable read_training_log(const std::filesystem::path& path) {
+  LogTable t;
+  t.source = path.string();
+  std::istringstream in(read_file(path));
+  std::string line;
+  if (!std::getline(in, line))
+    throw std::runtime_error("training log '" + path.string() + "': empty, expected a header");
+  t.columns = split_csv_line(line);
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split_csv_line(line);
+    if (cells.size() != t.columns.size())
+      throw std::runtime_error("training log '" + path.string() + "': line " + std::to_string(n) +
+                               " has " + std::to_string(cells.size()) + " cells, expected " +
+                               std::to_string(t.columns.size()));
+    std::vector<double> row;
+    for (const std::string& c : cells) row.push_back(std::strtod(c.c_str(), nullptr));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+}  // namespace unipoint
