@@ -2,7 +2,7 @@
 # policies/ reads; the environment, stepping and rendering sources join it with their issue.
 unipoint_library(unipoint_engine
   SOURCES action_delay.cc env.cc env_config.cc observation.cc rewards.cc terrain_plane.cc
-          sensor_rig.cc termination.cc vec_env.cc
+          self_occlusion_scene.cc sensor_rig.cc termination.cc vec_env.cc
   PUBLIC_DEPS unipoint_core unipoint_robots unipoint_sensors unipoint_terrains Eigen3::Eigen
   PRIVATE_DEPS unipoint::bullet)
 target_compile_definitions(unipoint_engine PRIVATE UNIPOINT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")

@@ -5,9 +5,11 @@
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/self_occlusion_scene.h"
 #include "engine/terrain_plane.h"
 #include "robots/physics_world.h"
 #include "sensors/height_scan.h"
@@ -75,6 +77,18 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
     torso_B_ = BoxB{robot_->config.torso_box_min_B.cast<float>(),
                     robot_->config.torso_box_max_B.cast<float>()};
     rig_ = std::make_unique<SensorRig>(config_.sensors);
+    if (config_.sensors.self_occlusion) {
+      // one view per body that carries a sensor, which leaves that body out (see the class)
+      std::vector<int> mounts;
+      const int links[3] = {lidar_link_, front_link_, rear_link_};
+      for (int s = 0; s < 3; ++s) {
+        const int body = m.links().at(static_cast<std::size_t>(links[s])).body;
+        const auto it = std::find(mounts.begin(), mounts.end(), body);
+        occlusion_view_[static_cast<std::size_t>(s)] = static_cast<std::size_t>(it - mounts.begin());
+        if (it == mounts.end()) mounts.push_back(body);
+      }
+      occlusion_ = std::make_unique<SelfOcclusionScene>(robot_->model, mounts);
+    }
   }
 }
 
@@ -187,6 +201,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   compute_proprio_frame(&frame);
   proprio_history_.assign(kProprioHistory, frame);
   if (rig_) rig_->reset(run_seed_, static_cast<std::uint64_t>(env_index_), episode);
+  if (occlusion_) occlusion_->set_terrain(tile.embree);
 }
 
 void Env::sample_command() {
@@ -265,7 +280,14 @@ void Env::physics_substep() {
   if (rig_) {
     const double t1 = static_cast<double>(substep_) * config_.physics_dt_s;
     const RobotModel& m = *robot_->model;
-    rig_->on_substep(t1 - config_.physics_dt_s, t1, *tile_.embree, state_.X_WB,
+    // the robot's links where this substep left them, so the sensors see the robot in the way
+    SensorScenes scenes{tile_.embree.get(), tile_.embree.get(), tile_.embree.get()};
+    if (occlusion_) {
+      occlusion_->update(state_.X_W_bodies);
+      scenes = SensorScenes{&occlusion_->scene(occlusion_view_[0]), &occlusion_->scene(occlusion_view_[1]),
+                            &occlusion_->scene(occlusion_view_[2])};
+    }
+    rig_->on_substep(t1 - config_.physics_dt_s, t1, scenes, state_.X_WB,
                      m.link_pose(state_.X_W_bodies, lidar_link_),
                      m.link_pose(state_.X_W_bodies, front_link_),
                      m.link_pose(state_.X_W_bodies, rear_link_));

@@ -27,6 +27,7 @@
 namespace unipoint {
 
 class PhysicsWorld;
+class SelfOcclusionScene;
 class SimRobot;
 
 struct StepResult {
@@ -123,6 +124,8 @@ class Env {
   EpisodeStats stats_;
 
   std::unique_ptr<SensorRig> rig_;
+  std::unique_ptr<SelfOcclusionScene> occlusion_;  // terrain + links (config.sensors.self_occlusion)
+  std::array<std::size_t, 3> occlusion_view_{};    // its view of the LiDAR, front, rear camera
   int lidar_link_ = -1, front_link_ = -1, rear_link_ = -1;  // URDF links of the sensor mounts
   BoxB torso_B_;
 

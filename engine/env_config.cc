@@ -60,6 +60,12 @@ EnvConfig read_env_config(const ConfigNode& node) {
     MapReader sr(*n);
     sr.read("lidar", &c.sensors.lidar);
     sr.read("cameras", &c.sensors.cameras);
+    sr.read("self_occlusion", &c.sensors.self_occlusion);
+    sr.read("crop_aware_casting", &c.sensors.crop_aware_casting);
+    sr.read("crop_margin_m", &c.sensors.crop_margin_m);
+    if (!(c.sensors.crop_margin_m >= 0.0f)) {
+      sr.child("crop_margin_m")->fail("expected a non-negative margin in metres");
+    }
     if (auto j = sr.child("jt128")) c.sensors.jt128 = read_jt128_config(*j);
     if (auto d = sr.child("d435i")) c.sensors.d435i = read_d435i_config(*d);
     if (auto d = sr.child("degradation")) c.sensors.degradation = read_degradation_config(*d);

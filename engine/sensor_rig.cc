@@ -1,5 +1,6 @@
 #include "engine/sensor_rig.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -38,42 +39,121 @@ void SensorRig::reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t e
   front_frames_ = FrameLagBuffer(config_.degradation.max_frame_lag);
   rear_frames_ = FrameLagBuffer(config_.degradation.max_frame_lag);
   lidar_frame_start_s_ = 0.0;
+  prev_lidar_t_s_ = -1.0;
   lidar_building_S_.clear();
   camera_frames_taken_ = 0;
   for (DepthImage& d : depth_) d = DepthImage{};
   pipeline_.reset();
   fused_B_.clear();
-  rays_cast_ = 0;
+  counts_ = RayCounts{};
 }
 
-void SensorRig::cast(const EmbreeScene& terrain, const Eigen::Isometry3d& X_WS,
-                     const std::vector<Eigen::Vector3f>& dirs_S, std::size_t first,
-                     std::size_t last, std::vector<float>* ranges) {
+void SensorRig::cast(Kind kind, const RayScene& scene, const Eigen::Isometry3d& X_WB,
+                     const Eigen::Isometry3d& X_WS, const std::vector<Eigen::Vector3f>& dirs_S,
+                     std::size_t first, std::size_t last, float margin_m,
+                     std::vector<float>* ranges) {
   const Eigen::Matrix3f R = X_WS.linear().cast<float>();
   const Eigen::Vector3f o = X_WS.translation().cast<float>();
   const std::size_t n = last - first;
-  rays_.resize(n);
-  hits_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    rays_[i].origin_W = o;
-    rays_[i].dir_W = (R * dirs_S[first + i]).normalized();
-    rays_[i].tmax = 30.0f;
+  constexpr float kMaxRange_m = 30.0f;
+  const bool lidar = kind == Kind::kLidar;
+  // the LiDAR's housing (on the head, within its minimum range) is no obstacle to its own rays
+  const float tmin = config_.self_occlusion && lidar ? config_.jt128.range_min_m : 0.0f;
+  const bool crop = config_.crop_aware_casting;
+  // crop-aware casting happens in the base frame of now: the box grown by the margin
+  const Eigen::Isometry3f X_BS = (X_WB.inverse() * X_WS).cast<float>();
+  const Eigen::Array3f lo_B = config_.pipeline.crop_B.min_B.array() - margin_m;
+  const Eigen::Array3f hi_B = config_.pipeline.crop_B.max_B.array() + margin_m;
+  float camera_far_x_S = kMaxRange_m;  // cameras: the grown box's farthest depth
+  if (crop && !lidar) {
+    const Eigen::Isometry3f X_SB = X_BS.inverse();
+    camera_far_x_S = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3f corner_B((c & 1) ? hi_B.x() : lo_B.x(), (c & 2) ? hi_B.y() : lo_B.y(),
+                                     (c & 4) ? hi_B.z() : lo_B.z());
+      camera_far_x_S = std::max(camera_far_x_S, (X_SB * corner_B).x());
+    }
   }
-  terrain.intersect(rays_, hits_);
-  rays_cast_ += n;
-  ranges->resize(n);
+  rays_.resize(n);
+  cast_index_.resize(n);
+  std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    (*ranges)[i] = hits_[i].status == RayStatus::kHit ? hits_[i].distance
-                                                      : std::numeric_limits<float>::infinity();
+    const Eigen::Vector3f& d_S = dirs_S[first + i];
+    float tmax = kMaxRange_m;
+    if (crop && lidar) {
+      // slab test of the ray against the grown box, in B: [t_in, t_out] inside it
+      const Eigen::Array3f d_B = (X_BS.linear() * d_S).array();
+      const Eigen::Array3f o_B = X_BS.translation().array();
+      const Eigen::Array3f inv = d_B.inverse();
+      const Eigen::Array3f t_a = (lo_B - o_B) * inv, t_b = (hi_B - o_B) * inv;
+      const float t_in = t_a.min(t_b).maxCoeff(), t_out = t_a.max(t_b).minCoeff();
+      // missing the box, or leaving it before the minimum range: nothing to cast
+      if (!(t_out >= std::max(t_in, config_.jt128.range_min_m))) continue;
+      tmax = std::min(tmax, t_out);
+    } else if (crop) {
+      // d_S.x() > 0 for every pixel; a box behind the camera leaves nothing to cast
+      if (!(camera_far_x_S > 0.0f)) continue;
+      tmax = std::min(tmax, camera_far_x_S / d_S.x());
+    }
+    Ray& r = rays_[m];
+    r.origin_W = o;
+    r.dir_W = (R * d_S).normalized();
+    r.tmax = tmax;
+    r.tmin = tmin;
+    cast_index_[m] = static_cast<std::uint32_t>(i);
+    ++m;
+  }
+  rays_.resize(m);
+  hits_.resize(m);
+  scene.intersect(rays_, hits_);
+  (lidar ? counts_.lidar_cast : counts_.camera_cast) += m;
+  (lidar ? counts_.lidar_pattern : counts_.camera_pattern) += n;
+  ranges->assign(n, std::numeric_limits<float>::infinity());
+  on_robot_.assign(n, 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const RayHit& h = hits_[k];
+    if (h.status != RayStatus::kHit) continue;
+    const std::uint32_t i = cast_index_[k];
+    (*ranges)[i] = h.distance;
+    // instance 0 is the terrain: anything else is the robot's own body
+    if (h.instance != 0) {
+      on_robot_[i] = 1;
+      ++counts_.on_robot;
+    }
   }
 }
 
-void SensorRig::on_substep(double t0_s, double t1_s, const EmbreeScene& terrain,
+double SensorRig::lidar_point_speed(const Eigen::Isometry3d& T_B_lidar, double t_s) {
+  double speed = 0.0;
+  if (prev_lidar_t_s_ >= 0.0 && t_s > prev_lidar_t_s_) {
+    // translation speed, plus rotation speed times the farthest reach of a ray in the crop box
+    const double dt = t_s - prev_lidar_t_s_;
+    const Eigen::Isometry3d delta = prev_T_B_lidar_.inverse() * T_B_lidar;
+    const double w = Eigen::AngleAxisd(delta.linear()).angle() / dt;
+    const double v = delta.translation().norm() / dt;
+    const BoxB& box = config_.pipeline.crop_B;
+    double reach = 0.0;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner((c & 1) ? box.max_B.x() : box.min_B.x(),
+                                   (c & 2) ? box.max_B.y() : box.min_B.y(),
+                                   (c & 4) ? box.max_B.z() : box.min_B.z());
+      reach = std::max(reach, (corner - T_B_lidar.translation()).norm());
+    }
+    speed = v + w * (reach + config_.crop_margin_m);
+  }
+  prev_T_B_lidar_ = T_B_lidar;
+  prev_lidar_t_s_ = t_s;
+  return speed;
+}
+
+void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
                            const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_W_lidar,
                            const Eigen::Isometry3d& X_W_front, const Eigen::Isometry3d& X_W_rear) {
   const Eigen::Isometry3d X_BW = X_WB.inverse();
   if (config_.lidar) {
     const double period = config_.jt128.frame_period_s();
+    const double point_speed =
+        config_.crop_aware_casting ? lidar_point_speed(X_BW * X_W_lidar, t1_s) : 0.0;
     // the sweep may cross a frame boundary inside the substep: finish the frame, start the next
     double t = t0_s;
     while (t < t1_s) {
@@ -82,8 +162,13 @@ void SensorRig::on_substep(double t0_s, double t1_s, const EmbreeScene& terrain,
       const auto [first, last] = pattern_.rays_between(static_cast<float>(t - lidar_frame_start_s_),
                                                        static_cast<float>(until - lidar_frame_start_s_));
       if (last > first) {
-        cast(terrain, X_W_lidar, pattern_.direction_S, first, last, &ranges_);
+        // these points move to the base frame of the frame's end: grow the box by twice the
+        // motion at the current speed until then (the speed may grow meanwhile)
+        const float margin = config_.crop_margin_m +
+                             static_cast<float>(2.0 * point_speed * std::max(0.0, frame_end - t1_s));
+        cast(Kind::kLidar, *scenes.lidar, X_WB, X_W_lidar, pattern_.direction_S, first, last, margin, &ranges_);
         for (std::size_t i = 0; i < ranges_.size(); ++i) {
+          if (on_robot_[i]) continue;  // stopped on the robot: no return
           const auto r = measure_lidar_range(config_.jt128, ranges_[i], lidar_rng_);
           if (!r) continue;
           lidar_building_S_.push_back(
@@ -111,12 +196,23 @@ void SensorRig::on_substep(double t0_s, double t1_s, const EmbreeScene& terrain,
       const Eigen::Isometry3d* poses[2] = {&X_W_front, &X_W_rear};
       FrameLagBuffer* buffers[2] = {&front_frames_, &rear_frames_};
       const PointSource sources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};
+      const RayScene* camera_scenes[2] = {scenes.front, scenes.rear};
       for (int c = 0; c < 2; ++c) {
-        cast(terrain, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(), &ranges_);
-        depth_[static_cast<std::size_t>(c)] = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
+        cast(Kind::kCamera, *camera_scenes[c], X_WB, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(),
+             config_.crop_margin_m, &ranges_);
+        DepthImage& depth = depth_[static_cast<std::size_t>(c)];
+        depth = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
+        // the image shows the robot where it is in view; its points are dropped
+        const DepthImage* for_points = &depth;
+        if (std::find(on_robot_.begin(), on_robot_.end(), 1) != on_robot_.end()) {
+          robot_free_ = depth;
+          for (std::size_t i = 0; i < on_robot_.size(); ++i) {
+            if (on_robot_[i]) robot_free_.depth_m[i] = 0.0f;
+          }
+          for_points = &robot_free_;
+        }
         std::vector<Point> pts_S;
-        depth_image_to_points(config_.d435i, depth_[static_cast<std::size_t>(c)],
-                              static_cast<float>(t1_s), sources[c], &pts_S);
+        depth_image_to_points(config_.d435i, *for_points, static_cast<float>(t1_s), sources[c], &pts_S);
         std::vector<Point> frame_B;
         move_to_base(pts_S, X_BW * *poses[c], &frame_B);
         buffers[c]->push(std::move(frame_B));

@@ -9,7 +9,19 @@
 // frame with the head's mount pose of that moment — no motion compensation, as on the robot — so
 // a moving robot sees the world sheared by its own motion during the sweep.
 //
-// Not modelled yet: self-occlusion by the robot's own links (rays pass through the robot).
+// Self-occlusion (config.self_occlusion): the caller passes a scene holding the robot's links
+// (engine/self_occlusion_scene.h); rays that stop on the robot give no point. The LiDAR's rays
+// then start at its minimum range, so its own housing on the head top is not seen. Depth images
+// keep the robot's pixels (a real camera sees its own arm); only their points are dropped.
+//
+// Crop-aware casting (config.crop_aware_casting): only the points inside the policy's crop box
+// matter in training and evaluation, so a LiDAR ray that cannot reach the crop box (grown by
+// crop_margin_m) is not cast, and every other ray ends where it leaves that box; camera rays end
+// at the box's farthest depth along the optical axis (nearer surfaces are all a stereo pair can
+// occlude in-box pixels with, so the holes stay exact). The points inside the crop box are the
+// same as with full casting (test), up to the sensor noise draws of the rays not cast; full
+// casting stays the default (videos, point-cloud export). Depth images hold nothing beyond that
+// depth in this mode: keep it off for policies that read depth images.
 
 #include <Eigen/Geometry>
 
@@ -28,10 +40,25 @@ namespace unipoint {
 struct SensorRigConfig {
   bool lidar = true;
   bool cameras = true;
+  bool self_occlusion = false;      // rays stop on the robot's links and are dropped (see above)
+  bool crop_aware_casting = false;  // cast only what can land in the crop box (see above)
+  // how far the crop box is grown for crop-aware casting, to cover the point noise (2 cm sigma:
+  // 5 sigma, so a point noised into the box from beyond has odds below 1e-6).
+  // LiDAR rays also get twice the head's motion relative to the base (measured over the last
+  // substep) until the sweep ends, since their points move to the base frame of the frame's end.
+  float crop_margin_m = 0.10f;
   Jt128Config jt128;
   D435iConfig d435i;
   DegradationConfig degradation;  // the paper's training setting
   PointPipelineConfig pipeline;
+};
+
+// The scenes the sensors cast into: the terrain alone, or with self-occlusion each sensor's view
+// of terrain and robot (hits on instances other than 0 are the robot's).
+struct SensorScenes {
+  const RayScene* lidar = nullptr;
+  const RayScene* front = nullptr;
+  const RayScene* rear = nullptr;
 };
 
 class SensorRig {
@@ -41,10 +68,16 @@ class SensorRig {
   // New episode: calibration jitter, lags and every noise stream from the episode's seeds.
   void reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t episode);
   // After physics substep [t0, t1): casts the LiDAR rays fired in it and any camera frame due in
-  // it. Poses are of each sensor frame in the world (W) and in the base (B), at t1.
-  void on_substep(double t0_s, double t1_s, const EmbreeScene& terrain,
+  // it. Poses are of the base and each sensor frame in the world (W), at t1.
+  void on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
                   const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_W_lidar,
                   const Eigen::Isometry3d& X_W_front, const Eigen::Isometry3d& X_W_rear);
+  // Every sensor casts into one scene.
+  void on_substep(double t0_s, double t1_s, const RayScene& scene,
+                  const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_W_lidar,
+                  const Eigen::Isometry3d& X_W_front, const Eigen::Isometry3d& X_W_rear) {
+    on_substep(t0_s, t1_s, SensorScenes{&scene, &scene, &scene}, X_WB, X_W_lidar, X_W_front, X_W_rear);
+  }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
   // and pushes one frame of tokens. `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);
@@ -58,12 +91,26 @@ class SensorRig {
   const std::vector<Point>* latest_frame_B(PointSource source) const;
   const SensorRigConfig& config() const { return config_; }
   void set_degradation(const DegradationConfig& d) { config_.degradation = d; }
-  std::size_t rays_cast() const { return rays_cast_; }
+  // Since reset: rays handed to Embree, rays of the patterns (what full casting would cast), and
+  // rays that stopped on the robot (dropped), per sensor kind.
+  struct RayCounts {
+    std::size_t lidar_cast = 0, lidar_pattern = 0, camera_cast = 0, camera_pattern = 0;
+    std::size_t on_robot = 0;
+  };
+  const RayCounts& ray_counts() const { return counts_; }
+  std::size_t rays_cast() const { return counts_.lidar_cast + counts_.camera_cast; }
 
  private:
-  void cast(const EmbreeScene& terrain, const Eigen::Isometry3d& X_WS,
-            const std::vector<Eigen::Vector3f>& dirs_S, std::size_t first, std::size_t last,
-            std::vector<float>* ranges);
+  enum class Kind { kLidar, kCamera };
+  // Casts dirs_S[first, last) from X_WS. (*ranges)[i]: range to the terrain, inf when the ray
+  // missed, was not cast, or (*on_robot)[i] says it stopped on the robot at that range.
+  // `margin_m`: how far the crop box is grown (crop-aware casting only).
+  void cast(Kind kind, const RayScene& scene, const Eigen::Isometry3d& X_WB,
+            const Eigen::Isometry3d& X_WS, const std::vector<Eigen::Vector3f>& dirs_S,
+            std::size_t first, std::size_t last, float margin_m, std::vector<float>* ranges);
+  // How fast crop-box points seen by the head LiDAR move in the base frame (m/s), from the head's
+  // pose now and at the previous substep; 0 at the first substep.
+  double lidar_point_speed(const Eigen::Isometry3d& T_B_lidar, double t_s);
 
   SensorRigConfig config_;
   std::vector<LidarChannel> nominal_channels_;
@@ -79,16 +126,22 @@ class SensorRig {
 
   // completed frames are kept in the base frame of their own end (no re-registration later)
   double lidar_frame_start_s_ = 0.0;
+  // the head's pose in the base at the previous substep, for the crop margin's motion term
+  Eigen::Isometry3d prev_T_B_lidar_ = Eigen::Isometry3d::Identity();
+  double prev_lidar_t_s_ = -1.0;  // < 0: none yet
   std::vector<Point> lidar_building_S_;  // the sweep in progress, sensor frame at capture
   FrameLagBuffer lidar_frames_{1}, front_frames_{1}, rear_frames_{1};
   int camera_frames_taken_ = 0;
   std::array<DepthImage, 2> depth_;
   PointCloud fused_B_;
-  std::size_t rays_cast_ = 0;
+  RayCounts counts_;
 
   std::vector<Ray> rays_;
   std::vector<RayHit> hits_;
+  std::vector<std::uint32_t> cast_index_;  // rays_[k] is pattern ray first + cast_index_[k]
   std::vector<float> ranges_;
+  std::vector<std::uint8_t> on_robot_;       // per ray of the last cast: stopped on the robot
+  DepthImage robot_free_;                   // scratch: a depth image without the robot's pixels
 };
 
 }  // namespace unipoint

@@ -6,7 +6,7 @@ unipoint_library(unipoint_terrains
     terrain_mesh.cc primitives.cc terrain_types.cc difficulty_table.cc track_layout.cc
     stairs.cc platform.cc gap.cc slope.cc discrete.cc beam.cc stones.cc barrier.cc
     terrain_generator.cc
-    bullet_terrain.cc embree_scene.cc
+    bullet_terrain.cc embree_scene.cc embree_instances.cc
     curriculum.cc terrain_grid.cc
     terrain_metadata_json.cc custom_terrain.cc terrain_export.cc
   # Bullet is public: users of BulletTerrain::shape() put it into their own btCollisionWorld

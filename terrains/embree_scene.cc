@@ -22,16 +22,17 @@ const char* error_name(RTCError code) {
   return "?";
 }
 
-bool ray_is_valid(const Ray& r) {
-  if (!r.origin_W.allFinite() || !r.dir_W.allFinite()) return false;
-  if (std::isnan(r.tmax) || r.tmax < 0.0f) return false;
-  return std::abs(r.dir_W.squaredNorm() - 1.0f) <= 2e-4f;
-}
-
 // rays per rtcIntersect1M call: a stack buffer that stays in L1
 constexpr std::size_t kPacket = 64;
 
 }  // namespace
+
+bool ray_is_valid(const Ray& r) {
+  if (!r.origin_W.allFinite() || !r.dir_W.allFinite()) return false;
+  if (std::isnan(r.tmax) || r.tmax < 0.0f) return false;
+  if (!(r.tmin >= 0.0f && r.tmin <= r.tmax)) return false;  // also rejects a NaN or inf tmin
+  return std::abs(r.dir_W.squaredNorm() - 1.0f) <= 2e-4f;
+}
 
 EmbreeDevice::EmbreeDevice(const std::string& config) {
   device_ = rtcNewDevice(config.empty() ? nullptr : config.c_str());
@@ -123,6 +124,17 @@ EmbreeScene::~EmbreeScene() {
 }
 
 std::size_t EmbreeScene::intersect(std::span<const Ray> rays, std::span<RayHit> hits) const {
+  return detail::intersect_rtc_scene(scene_, rays, hits);
+}
+
+RayHit RayScene::intersect(const Ray& ray) const {
+  RayHit hit;
+  intersect(std::span<const Ray>(&ray, 1), std::span<RayHit>(&hit, 1));
+  return hit;
+}
+
+std::size_t detail::intersect_rtc_scene(RTCSceneTy* scene, std::span<const Ray> rays,
+                                        std::span<RayHit> hits) {
   if (rays.size() != hits.size()) {
     throw std::invalid_argument("EmbreeScene::intersect: " + std::to_string(rays.size()) +
                                 " rays but " + std::to_string(hits.size()) + " hit slots");
@@ -151,7 +163,7 @@ std::size_t EmbreeScene::intersect(std::span<const Ray> rays, std::span<RayHit> 
       rh.ray.dir_x = r.dir_W.x();
       rh.ray.dir_y = r.dir_W.y();
       rh.ray.dir_z = r.dir_W.z();
-      rh.ray.tnear = 0.0f;
+      rh.ray.tnear = r.tmin;
       rh.ray.tfar = r.tmax;
       rh.ray.time = 0.0f;
       rh.ray.mask = 0xffffffffu;
@@ -163,24 +175,20 @@ std::size_t EmbreeScene::intersect(std::span<const Ray> rays, std::span<RayHit> 
       where[n++] = next;
     }
     if (n == 0) continue;
-    rtcIntersect1M(scene_, &context, packet, n, sizeof(RTCRayHit));
+    rtcIntersect1M(scene, &context, packet, n, sizeof(RTCRayHit));
     for (unsigned k = 0; k < n; ++k) {
       const RTCRayHit& rh = packet[k];
       RayHit& out = hits[where[k]];
       if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
         out = RayHit{};
       } else {
-        out = RayHit{rh.ray.tfar, rh.hit.primID, RayStatus::kHit};
+        // instID[0] is the instance's geometry id in the top-level scene; a plain scene has none
+        const std::uint32_t inst = rh.hit.instID[0] == RTC_INVALID_GEOMETRY_ID ? 0u : rh.hit.instID[0];
+        out = RayHit{rh.ray.tfar, rh.hit.primID, RayStatus::kHit, inst};
       }
     }
   }
   return rejected;
-}
-
-RayHit EmbreeScene::intersect(const Ray& ray) const {
-  RayHit hit;
-  intersect(std::span<const Ray>(&ray, 1), std::span<RayHit>(&hit, 1));
-  return hit;
 }
 
 }  // namespace unipoint
