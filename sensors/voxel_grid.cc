@@ -1,6 +1,7 @@
 #include "sensors/voxel_grid.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -27,12 +28,14 @@ VoxelGrid::VoxelGrid(const BoxB& crop_B, float voxel_m) : crop_B_(crop_B), voxel
   inv_voxel_m_ = 1.0f / voxel_m;
   cells_.resize(static_cast<std::size_t>(dims_.prod()));
   occupied_.reserve(cells_.size());
+  occupied_bits_.assign((cells_.size() + 63) / 64, 0);
 }
 
 void VoxelGrid::clear() {
   for (std::uint32_t c : occupied_) cells_[c] = Cell{};
   occupied_.clear();
   occupied_sorted_ = true;
+  std::fill(occupied_bits_.begin(), occupied_bits_.end(), 0);
 }
 
 std::int64_t VoxelGrid::cell_of(const Eigen::Vector3f& p_B) const {
@@ -51,6 +54,7 @@ std::size_t VoxelGrid::add(const Eigen::Vector3f& p_B) {
   if (cell.count == 0) {
     if (!occupied_.empty() && occupied_.back() > c) occupied_sorted_ = false;
     occupied_.push_back(static_cast<std::uint32_t>(c));
+    occupied_bits_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
   }
   ++cell.count;
   cell.sum += p_B;
@@ -65,7 +69,13 @@ std::size_t VoxelGrid::add(std::span<const Point> points_B) {
 
 std::span<const std::uint32_t> VoxelGrid::occupied() const {
   if (!occupied_sorted_) {
-    std::sort(occupied_.begin(), occupied_.end());
+    // the set bits in ascending order: the same list a sort would give
+    std::size_t k = 0;
+    for (std::size_t w = 0; w < occupied_bits_.size(); ++w) {
+      for (std::uint64_t bits = occupied_bits_[w]; bits != 0; bits &= bits - 1) {
+        occupied_[k++] = static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(bits)));
+      }
+    }
     occupied_sorted_ = true;
   }
   return occupied_;

@@ -55,6 +55,9 @@ class VoxelGrid {
   std::vector<Cell> cells_;
   mutable std::vector<std::uint32_t> occupied_;  // in first-hit order until sorted
   mutable bool occupied_sorted_ = true;
+  // one bit per cell: the ascending occupied list is read off it in O(cells / 64 + occupied)
+  // instead of sorting the first-hit list
+  std::vector<std::uint64_t> occupied_bits_;
 };
 
 }  // namespace unipoint
