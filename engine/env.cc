@@ -283,9 +283,13 @@ void Env::physics_substep() {
     // the robot's links where this substep left them, so the sensors see the robot in the way
     SensorScenes scenes{tile_.embree.get(), tile_.embree.get(), tile_.embree.get()};
     if (occlusion_) {
+      // only the views that cast in this substep are moved and committed
       occlusion_->update(state_.X_W_bodies);
-      scenes = SensorScenes{&occlusion_->scene(occlusion_view_[0]), &occlusion_->scene(occlusion_view_[1]),
-                            &occlusion_->scene(occlusion_view_[2])};
+      if (config_.sensors.lidar) scenes.lidar = &occlusion_->scene(occlusion_view_[0]);
+      if (rig_->camera_frame_due(t1)) {
+        scenes.front = &occlusion_->scene(occlusion_view_[1]);
+        scenes.rear = &occlusion_->scene(occlusion_view_[2]);
+      }
     }
     rig_->on_substep(t1 - config_.physics_dt_s, t1, scenes, state_.X_WB,
                      m.link_pose(state_.X_W_bodies, lidar_link_),

@@ -153,6 +153,7 @@ void SelfOcclusionScene::set_terrain(std::shared_ptr<const EmbreeScene> terrain)
   // instances must live on the device of the scene they are part of
   if (terrain->device() != device_) build(terrain->device());
   for (View& v : views_) {
+    v.stale = true;
     if (v.scene) {
       v.scene->set_scene(kTerrainInstance, terrain);
       continue;
@@ -176,18 +177,22 @@ void SelfOcclusionScene::update(const std::vector<Eigen::Isometry3d>& X_W_bodies
     throw std::invalid_argument("SelfOcclusionScene::update: " + std::to_string(X_W_bodies.size()) +
                                 " body poses for " + std::to_string(body_scenes_.size()) + " bodies");
   }
-  for (View& v : views_) {
-    for (std::size_t b = 0; b < X_W_bodies.size(); ++b) {
-      if (v.body_instance[b]) v.scene->set_pose(*v.body_instance[b], X_W_bodies[b].cast<float>());
-    }
-    v.scene->commit();
-  }
+  X_W_bodies_ = X_W_bodies;
+  for (View& v : views_) v.stale = true;
   updated_ = true;
 }
 
-const RayScene& SelfOcclusionScene::scene(std::size_t view) const {
+const RayScene& SelfOcclusionScene::scene(std::size_t view) {
   if (!updated_) throw std::logic_error("SelfOcclusionScene::scene before set_terrain and update");
-  return *views_.at(view).scene;
+  View& v = views_.at(view);
+  if (v.stale) {
+    for (std::size_t b = 0; b < X_W_bodies_.size(); ++b) {
+      if (v.body_instance[b]) v.scene->set_pose(*v.body_instance[b], X_W_bodies_[b].cast<float>());
+    }
+    v.scene->commit();
+    v.stale = false;
+  }
+  return *v.scene;
 }
 
 int SelfOcclusionScene::body_of(std::size_t view, const RayHit& hit) const {

@@ -39,12 +39,13 @@ class SelfOcclusionScene {
 
   // The terrain of the episode (the robot's scenes are built on its Embree device).
   void set_terrain(std::shared_ptr<const EmbreeScene> terrain);
-  // Moves every body to its pose in the world (RobotModel::bodies() order) in every view and
-  // commits them.
+  // Takes every body's pose in the world (RobotModel::bodies() order) for the views' next use.
   void update(const std::vector<Eigen::Isometry3d>& X_W_bodies);
 
-  // Terrain plus robot as of the last update(); valid after set_terrain() and update().
-  const RayScene& scene(std::size_t view) const;
+  // Terrain plus robot as of the last update(); valid after set_terrain() and update(). A view
+  // is moved and committed here, on first use after an update (about 50 us each), so a view
+  // that casts nothing in a substep (a camera between frames) costs nothing.
+  const RayScene& scene(std::size_t view);
   std::size_t num_views() const { return views_.size(); }
   // The body a hit in `view` landed on, or -1 for the terrain and for misses.
   int body_of(std::size_t view, const RayHit& hit) const;
@@ -60,6 +61,7 @@ class SelfOcclusionScene {
     std::unique_ptr<EmbreeInstanceScene> scene;
     std::vector<int> instance_body;                       // by instance; -1 for the terrain
     std::vector<std::optional<std::uint32_t>> body_instance;  // by body
+    bool stale = true;                                    // poses newer than the commit
   };
   void build(const std::shared_ptr<EmbreeDevice>& device);
 
@@ -68,6 +70,7 @@ class SelfOcclusionScene {
   std::vector<std::shared_ptr<const EmbreeScene>> body_scenes_;  // by body; null if no geometry
   std::vector<View> views_;
   std::size_t robot_triangles_ = 0;
+  std::vector<Eigen::Isometry3d> X_W_bodies_;  // as of the last update()
   bool updated_ = false;
 };
 

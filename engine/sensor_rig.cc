@@ -231,14 +231,20 @@ const std::vector<Point>* SensorRig::latest_frame_B(PointSource source) const {
 }
 
 void SensorRig::end_control_step(const BoxB& torso_B) {
+  // fusion, degradation and voxelization in one pass over the frames: the same points, draws and
+  // grid sums as fusing the whole cloud, then degrade_cloud() and push_frame() (StreamingDegrader)
   fused_B_.clear();
+  pipeline_.begin_frame();
+  StreamingDegrader degrade(config_.degradation, config_.pipeline.crop_B, &degrade_rng_);
   const auto add = [&](const FrameLagBuffer& buf, int lag, bool on) {
     if (!on) return;
     const std::vector<Point>* f = buf.get(lag);
     if (!f) f = buf.get(0);  // not enough history yet: the newest frame
     if (!f) return;
-    for (const Point& p : *f) {
-      if (!torso_B.contains(p.p)) fused_B_.points.push_back(p);
+    for (Point p : *f) {
+      if (torso_B.contains(p.p) || !degrade.apply(&p)) continue;
+      fused_B_.points.push_back(p);
+      pipeline_.add_point_B(p.p);
     }
   };
   add(lidar_frames_, lidar_lag_, config_.lidar);
@@ -246,8 +252,10 @@ void SensorRig::end_control_step(const BoxB& torso_B) {
   add(rear_frames_, camera_lag_, config_.cameras);
   // a blocked LiDAR sector is a sensor-frame operator; in the fused cloud it is applied by the
   // modality switches only (full cover = lidar_off)
-  degrade_cloud(config_.degradation, config_.pipeline.crop_B, &degrade_rng_, &fused_B_);
-  pipeline_.push_frame(fused_B_, sample_rng_);
+  const std::size_t kept = fused_B_.points.size();
+  degrade.outliers(&fused_B_.points);
+  for (std::size_t i = kept; i < fused_B_.points.size(); ++i) pipeline_.add_point_B(fused_B_.points[i].p);
+  pipeline_.end_frame(sample_rng_);
 }
 
 }  // namespace unipoint

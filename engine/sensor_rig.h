@@ -78,6 +78,11 @@ class SensorRig {
                   const Eigen::Isometry3d& X_W_front, const Eigen::Isometry3d& X_W_rear) {
     on_substep(t0_s, t1_s, SensorScenes{&scene, &scene, &scene}, X_WB, X_W_lidar, X_W_front, X_W_rear);
   }
+  // Whether on_substep(.., t1_s, ..) will take a camera frame (so the caller can skip preparing
+  // the cameras' scenes otherwise).
+  bool camera_frame_due(double t1_s) const {
+    return config_.cameras && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
+  }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
   // and pushes one frame of tokens. `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);

@@ -83,6 +83,24 @@ void apply_noise(float sigma_m, RandomEngine& rng, PointCloud* cloud) {
   }
 }
 
+namespace {
+
+// round(fraction * n_s) points uniformly inside the crop box per source s, in source order
+void draw_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng,
+                   const std::array<std::size_t, 4>& per_source,
+                   const std::array<float, 4>& latest_time, std::vector<Point>* out) {
+  for (std::size_t s = 0; s < per_source.size(); ++s) {
+    const auto n = static_cast<std::size_t>(std::lround(fraction * per_source[s]));
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Vector3f p;
+      for (int a = 0; a < 3; ++a) p[a] = static_cast<float>(uniform(rng, crop_B.min_B[a], crop_B.max_B[a]));
+      out->push_back(Point{p, latest_time[s], static_cast<PointSource>(s)});
+    }
+  }
+}
+
+}  // namespace
+
 void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCloud* cloud_B) {
   if (fraction <= 0.0f) return;
   std::array<std::size_t, 4> per_source{};
@@ -92,14 +110,24 @@ void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCl
     ++per_source[s];
     latest_time[s] = std::max(latest_time[s], p.time_s);
   }
-  for (std::size_t s = 0; s < per_source.size(); ++s) {
-    const auto n = static_cast<std::size_t>(std::lround(fraction * per_source[s]));
-    for (std::size_t i = 0; i < n; ++i) {
-      Eigen::Vector3f p;
-      for (int a = 0; a < 3; ++a) p[a] = static_cast<float>(uniform(rng, crop_B.min_B[a], crop_B.max_B[a]));
-      cloud_B->points.push_back(Point{p, latest_time[s], static_cast<PointSource>(s)});
-    }
+  draw_outliers(fraction, crop_B, rng, per_source, latest_time, &cloud_B->points);
+}
+
+bool StreamingDegrader::apply(Point* p) {
+  if (config_.source_off(p->source)) return false;
+  if (config_.dropout > 0.0f && bernoulli(rng_->dropout, config_.dropout)) return false;
+  if (config_.noise_sigma_m > 0.0f) {
+    for (int a = 0; a < 3; ++a) p->p[a] += static_cast<float>(normal(rng_->noise, 0.0, config_.noise_sigma_m));
   }
+  const auto s = static_cast<std::size_t>(p->source);
+  ++per_source_[s];
+  latest_time_[s] = std::max(latest_time_[s], p->time_s);
+  return true;
+}
+
+void StreamingDegrader::outliers(std::vector<Point>* out) {
+  if (config_.outlier_fraction <= 0.0f) return;
+  draw_outliers(config_.outlier_fraction, crop_B_, rng_->outliers, per_source_, latest_time_, out);
 }
 
 void degrade_cloud(const DegradationConfig& c, const BoxB& crop_B, DegradationStreams* rng,

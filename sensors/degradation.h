@@ -4,6 +4,7 @@
 // defaults (noise 0.02 m, dropout 4%, outliers 4%, 0-1 frame lag). The same dropout operator gives
 // the test-time point-loss levels of the degradation sweep.
 
+#include <array>
 #include <deque>
 #include <optional>
 
@@ -53,6 +54,26 @@ void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCl
 // The whole chain on a fused base-frame cloud: failed modalities -> dropout -> noise -> outliers.
 void degrade_cloud(const DegradationConfig& config, const BoxB& crop_B, DegradationStreams* rng,
                    PointCloud* cloud_B);
+
+// degrade_cloud() applied point by point while the points stream past (fusion straight into the
+// voxel grid, no intermediate cloud): each stream sees the same draws in the same order, so the
+// surviving points and the outliers are exactly those of degrade_cloud() on the whole cloud.
+class StreamingDegrader {
+ public:
+  StreamingDegrader(const DegradationConfig& config, const BoxB& crop_B, DegradationStreams* rng)
+      : config_(config), crop_B_(crop_B), rng_(rng) {}
+  // False when the point is removed (failed modality, dropout); else adds its noise.
+  bool apply(Point* p);
+  // The outliers for the points kept so far, in degrade_cloud()'s order.
+  void outliers(std::vector<Point>* out);
+
+ private:
+  const DegradationConfig& config_;
+  const BoxB& crop_B_;
+  DegradationStreams* rng_;
+  std::array<std::size_t, 4> per_source_{};
+  std::array<float, 4> latest_time_{};
+};
 
 // 0-1 frame buffer lag of one sensor: push every completed frame, read the one `lag` frames old.
 class FrameLagBuffer {

@@ -38,6 +38,24 @@ void PointPipeline::reset() { stack_.reset(); }
 std::size_t PointPipeline::push_frame(const PointCloud& cloud_B, RandomEngine& rng) {
   grid_.clear();
   grid_.add(cloud_B.points);
+  return end_frame(rng);
+}
+
+std::size_t PointPipeline::push_frames(std::span<const SensorFrameView> frames, const BoxB& torso_B,
+                                       RandomEngine& rng) {
+  grid_.clear();
+  for (const SensorFrameView& f : frames) {
+    const Eigen::Matrix3f R_BS = f.T_BS.linear();
+    const Eigen::Vector3f t_BS = f.T_BS.translation();
+    for (const Point& pt : f.points_S) {
+      const Eigen::Vector3f p_B = R_BS * pt.p + t_BS;
+      if (!torso_B.contains(p_B)) grid_.add(p_B);
+    }
+  }
+  return end_frame(rng);
+}
+
+std::size_t PointPipeline::end_frame(RandomEngine& rng) {
   const std::size_t occupied = grid_.occupied().size();
   sample_voxels(grid_, config_.tokens_per_frame, rng, &frame_, &scratch_);
   stack_.push(frame_);

@@ -7,6 +7,7 @@
 #include "core/config_yaml.h"
 #include "core/random_stream.h"
 #include "sensors/box_B.h"
+#include "sensors/point_fusion.h"
 #include "sensors/token_stack.h"
 #include "sensors/voxel_grid.h"
 #include "sensors/voxel_sampler.h"
@@ -35,6 +36,15 @@ class PointPipeline {
   // Voxelizes and samples one fused cloud (base frame) as the newest frame.
   // Returns the number of occupied voxels before sampling.
   std::size_t push_frame(const PointCloud& cloud_B, RandomEngine& rng);
+  // The same in three parts, for callers that stream points in (fusion straight into the grid):
+  // push_frame(cloud) == begin_frame(); add_point_B(each point); end_frame(rng).
+  void begin_frame() { grid_.clear(); }
+  void add_point_B(const Eigen::Vector3f& p_B) { grid_.add(p_B); }
+  std::size_t end_frame(RandomEngine& rng);
+  // Fuses sensor frames (each moved by its T_BS, torso-box points dropped) straight into the
+  // grid and pushes the frame: fuse_to_base() + push_frame() without the intermediate cloud.
+  std::size_t push_frames(std::span<const SensorFrameView> frames, const BoxB& torso_B,
+                          RandomEngine& rng);
   // tokens [G*K*4], mask [G*K].
   void write_tokens(float* tokens, float* mask) const { stack_.write(tokens, mask); }
 

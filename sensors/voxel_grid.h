@@ -60,4 +60,29 @@ class VoxelGrid {
   std::vector<std::uint64_t> occupied_bits_;
 };
 
+// per point, in the caller's loop: kept inline
+
+inline std::int64_t VoxelGrid::cell_of(const Eigen::Vector3f& p_B) const {
+  // voxel coordinates; the half-open test 0 <= u < dims is the crop test too (and rejects NaN,
+  // for which every comparison is false), so inside the box truncation is floor
+  const Eigen::Array3f u = (p_B - crop_B_.min_B).array() * inv_voxel_m_;
+  if (!((u >= 0.0f).all() && (u < dims_f_).all())) return -1;
+  const int ix = static_cast<int>(u.x()), iy = static_cast<int>(u.y()), iz = static_cast<int>(u.z());
+  return (static_cast<std::int64_t>(iz) * dims_.y() + iy) * dims_.x() + ix;
+}
+
+inline std::size_t VoxelGrid::add(const Eigen::Vector3f& p_B) {
+  const std::int64_t c = cell_of(p_B);
+  if (c < 0) return 0;
+  Cell& cell = cells_[static_cast<std::size_t>(c)];
+  if (cell.count == 0) {
+    if (!occupied_.empty() && occupied_.back() > c) occupied_sorted_ = false;
+    occupied_.push_back(static_cast<std::uint32_t>(c));
+    occupied_bits_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+  }
+  ++cell.count;
+  cell.sum += p_B;
+  return 1;
+}
+
 }  // namespace unipoint

@@ -11,6 +11,8 @@ endforeach()
 # areas that need fewer libraries than all of them (keeps libtorch out of sensor benchmarks)
 set(perf_libs_point_pipeline unipoint_sensors)
 set(perf_libs_env unipoint_benchmarks)
+# the sensor benchmark sets our ray casting beside bare Embree calls
+set(perf_libs_sensor unipoint_engine unipoint::embree)
 
 file(GLOB perf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_perf.cc)
 foreach(source ${perf_sources})

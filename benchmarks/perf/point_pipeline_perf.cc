@@ -41,6 +41,32 @@ void BM_PointPipelineStep(benchmark::State& state) {
       static_cast<double>(lidar_points + 2 * camera_points), benchmark::Counter::kIsIterationInvariantRate);
 }
 // args: LiDAR points in frame, points per camera, voxel size in cm
+// fusion straight into the voxel grid (PointPipeline::push_frames, the sensor rig's way): no
+// intermediate cloud
+void BM_PointPipelineStepStreaming(benchmark::State& state) {
+  const auto lidar_points = static_cast<std::size_t>(state.range(0));
+  const auto camera_points = static_cast<std::size_t>(state.range(1));
+  PointPipelineConfig cfg;
+  cfg.voxel_m = static_cast<float>(state.range(2)) / 100.0f;
+  PointPipeline pipeline(cfg);
+  const SyntheticSensorSet set = synthetic_sensor_set(lidar_points, camera_points);
+  const auto frames = set.views();
+  auto rng = make_stream(7, 0, 0, StreamPurpose::kVoxelSampling);
+  std::vector<float> tokens(cfg.token_count() * 4), mask(cfg.token_count());
+  std::size_t occupied = 0;
+  for (auto _ : state) {
+    occupied = pipeline.push_frames(frames, set.torso_B, rng);
+    pipeline.write_tokens(tokens.data(), mask.data());
+    benchmark::DoNotOptimize(tokens.data());
+  }
+  state.counters["points"] = static_cast<double>(lidar_points + 2 * camera_points);
+  state.counters["occupied_voxels"] = static_cast<double>(occupied);
+}
+BENCHMARK(BM_PointPipelineStepStreaming)
+    ->Args({10000, 6144, 10})
+    ->Args({57600, 6144, 10})
+    ->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_PointPipelineStep)
     ->Args({10000, 6144, 10})   // crop-aware JT128 + two 96x64 D435i frames (training default)
     ->Args({57600, 6144, 10})   // a full 20 Hz JT128 frame

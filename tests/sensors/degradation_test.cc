@@ -125,3 +125,36 @@ TEST(Degradation, ConfigRangesChecked) {
 
 }  // namespace
 }  // namespace unipoint
+
+namespace unipoint {
+namespace {
+
+// Streaming the points one by one gives exactly degrade_cloud()'s survivors, noise and outliers.
+TEST(Degradation, StreamingEqualsTheWholeCloudChain) {
+  PointCloud cloud = cloud_of(3000, 1500, 1200);
+  for (std::size_t i = 0; i < cloud.points.size(); ++i) cloud.points[i].time_s = 0.001f * float(i % 37);
+  DegradationConfig c;  // noise, dropout and outliers at the paper's values
+  c.camera_rear_off = true;
+  const BoxB crop = paper_crop_box_B();
+  for (int trial = 0; trial < 2; ++trial) {
+    if (trial == 1) c = DegradationConfig{};  // all on, nothing off
+    auto a = DegradationStreams::make(4, 1, 2), b = DegradationStreams::make(4, 1, 2);
+    PointCloud whole = cloud;
+    degrade_cloud(c, crop, &a, &whole);
+    StreamingDegrader stream(c, crop, &b);
+    std::vector<Point> streamed;
+    for (Point p : cloud.points) {
+      if (stream.apply(&p)) streamed.push_back(p);
+    }
+    stream.outliers(&streamed);
+    ASSERT_EQ(streamed.size(), whole.points.size()) << trial;
+    for (std::size_t i = 0; i < streamed.size(); ++i) {
+      ASSERT_EQ(streamed[i].p, whole.points[i].p) << trial << " point " << i;
+      ASSERT_EQ(streamed[i].time_s, whole.points[i].time_s);
+      ASSERT_EQ(streamed[i].source, whole.points[i].source);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace unipoint

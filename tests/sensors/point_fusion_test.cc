@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sensors/point_pipeline.h"
+#include "sensors/synthetic_cloud.h"
 
 namespace unipoint {
 namespace {
@@ -69,6 +70,34 @@ TEST(PointPipeline, ConfigErrorsNameTheKey) {
   const auto ablation = ConfigNode::parse("voxel_m: 0.05\n", "pipe.yaml");
   EXPECT_EQ(PointPipeline(read_point_pipeline_config(ablation)).grid().dims(),
             Eigen::Vector3i(48, 28, 32));
+}
+
+}  // namespace
+}  // namespace unipoint
+
+namespace unipoint {
+namespace {
+
+// Fusing straight into the grid (push_frames) gives the tokens of fuse_to_base + push_frame.
+TEST(PointPipeline, StreamingFusionGivesTheSameTokens) {
+  const SyntheticSensorSet set = synthetic_sensor_set(8000, 3000);
+  std::array<SensorFrameView, 3> views = set.views();
+  views[1].T_BS = Eigen::Translation3f(0.1f, 0.0f, 0.2f) * Eigen::AngleAxisf(0.3f, Eigen::Vector3f::UnitZ());
+  PointPipeline a(PointPipelineConfig{}), b(PointPipelineConfig{});
+  auto ra = make_stream(5, 0, 0, StreamPurpose::kVoxelSampling), rb = ra;
+  std::vector<float> ta(400 * 4), ma(400), tb(400 * 4), mb(400);
+  for (int frame = 0; frame < 6; ++frame) {
+    PointCloud cloud_B;
+    fuse_to_base(views, set.torso_B, &cloud_B);
+    const std::size_t occ_a = a.push_frame(cloud_B, ra);
+    const std::size_t occ_b = b.push_frames(views, set.torso_B, rb);
+    ASSERT_EQ(occ_a, occ_b);
+    ASSERT_GT(occ_a, 80u);
+  }
+  a.write_tokens(ta.data(), ma.data());
+  b.write_tokens(tb.data(), mb.data());
+  EXPECT_EQ(ta, tb);
+  EXPECT_EQ(ma, mb);
 }
 
 }  // namespace
