@@ -7,6 +7,9 @@ unipoint_library(unipoint_benchmarks
 target_compile_definitions(unipoint_benchmarks PRIVATE
   UNIPOINT_PROTOCOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocols"
   UNIPOINT_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/reference")
+# ranks as shards under mpirun/srun; exact-value settings; the report's figures and real-world table
+target_sources(unipoint_benchmarks PRIVATE exact_setting.cc harness_mpi.cc realworld_table.cc
+               report_plots.cc svg_plot.cc)
 
 # The `unipoint` executable. Its subcommands are the cmd_*.cc files in cli/, compiled straight into
 # the executable so that their static registrars are never dropped by the linker.

@@ -39,7 +39,7 @@ Policy& EnvEpisodeRunner::policy_for(const std::string& method, int seed) {
 EpisodeRecord EnvEpisodeRunner::run(const EpisodeSpec& spec) {
   const EpisodeKey& k = spec.key;
   Policy& policy = policy_for(k.method, k.seed);
-  const TerrainTile& tile = shared_->grid->tile(parse_terrain_type(k.terrain), k.level);
+  const TerrainTile& tile = shared_->tile_for(k);
   const auto cond = shared_->conditions.find(k.condition);
   env_.set_degradation(cond != shared_->conditions.end() && cond->second.degradation_set
                            ? cond->second.degradation
@@ -84,6 +84,26 @@ EpisodeRecord EnvEpisodeRunner::run(const EpisodeSpec& spec) {
   return rec;
 }
 
+const TerrainTile& EnvRunnerShared::tile_for(const EpisodeKey& key) const {
+  if (key.level == -1) {
+    const auto it = settings.find(key.terrain);
+    if (it == settings.end()) {
+      throw std::runtime_error("episode on '" + key.terrain +
+                               "' at level -1: not an exact setting of this protocol");
+    }
+    return it->second;
+  }
+  return grid->tile(parse_terrain_type(key.terrain), key.level);
+}
+
+TerrainTile make_setting_terrain_tile(const ExactSetting& setting, std::uint64_t seed) {
+  TerrainTile t;
+  t.mesh = std::make_shared<const TerrainMesh>(make_setting_tile(setting, seed));
+  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh, setting.name);
+  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh, setting.name);
+  return t;
+}
+
 std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& protocol,
                                                               const EnvConfig& env) {
   auto shared = std::make_shared<EnvRunnerShared>();
@@ -113,6 +133,9 @@ std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& pr
   TerrainGridOptions go;
   go.seed = protocol.run_seed;
   shared->grid = std::make_shared<const TerrainGrid>(go);
+  for (const ExactSetting& s : protocol.settings) {
+    shared->settings.emplace(s.name, make_setting_terrain_tile(s, protocol.run_seed));
+  }
   return shared;
 }
 

@@ -17,11 +17,18 @@ namespace unipoint {
 struct EnvRunnerShared {
   std::shared_ptr<const RobotAsset> robot;
   std::shared_ptr<const TerrainGrid> grid;   // every (type, level) tile, built once for all workers
+  std::map<std::string, TerrainTile> settings;  // the protocol's exact-value tiles, by name
   EnvConfig env;                             // evaluation: end_at_goal on
   std::uint64_t run_seed = 0;
   std::map<std::string, std::string> method_specs;  // method name -> policy spec
   std::map<std::string, EvalCondition> conditions;  // condition name -> its degradation
+
+  // The tile of an episode: an exact setting's (level -1) or the grid's (type, level).
+  const TerrainTile& tile_for(const EpisodeKey& key) const;
 };
+
+// The Bullet shape and Embree scene of one exact-value setting tile (benchmarks/exact_setting.h).
+TerrainTile make_setting_terrain_tile(const ExactSetting& setting, std::uint64_t seed);
 
 // The policy spec of a method for one training seed: "{seed}" in the spec is replaced by the
 // seed index, so "policies/checkpoints/blind_s{seed}.ckpt" names one checkpoint per seed.

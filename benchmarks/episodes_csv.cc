@@ -67,6 +67,11 @@ void write_episodes_csv(const std::filesystem::path& path, std::vector<EpisodeRe
 std::vector<EpisodeRecord> read_episodes_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot open episodes file");
+  return parse_episodes_csv(in, path.string());
+}
+
+std::vector<EpisodeRecord> parse_episodes_csv(std::istream& in, const std::string& source) {
+  const std::filesystem::path path(source);  // only names the source in messages
   std::string line;
   if (!std::getline(in, line) || line != episodes_csv_header()) {
     throw std::runtime_error(path.string() + ":1: expected the header '" + episodes_csv_header() +

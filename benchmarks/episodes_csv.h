@@ -4,6 +4,7 @@
 // bytes whatever the thread count, sharding or interruption history.
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -22,5 +23,8 @@ void write_episodes_csv(const std::filesystem::path& path, std::vector<EpisodeRe
 
 // Reads a file written by write_episodes_csv; errors name the file, line and column.
 std::vector<EpisodeRecord> read_episodes_csv(const std::filesystem::path& path);
+// The same from a stream (e.g. a file's text sent by another MPI rank); `source` names it in
+// error messages.
+std::vector<EpisodeRecord> parse_episodes_csv(std::istream& in, const std::string& source);
 
 }  // namespace unipoint

@@ -3,11 +3,13 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "benchmarks/episodes_csv.h"
@@ -63,6 +65,11 @@ std::string protocol_fingerprint(const Protocol& protocol) {
   // where each method's policy comes from: resuming with another checkpoint would mix two runs
   for (const MethodSpec& m : protocol.methods) {
     for (char c : m.spec) h = mix64(h ^ static_cast<unsigned char>(c));
+  }
+  // an exact setting's values and direction (its name is already in the episode seeds)
+  for (const ExactSetting& s : protocol.settings) {
+    for (double v : s.values) h = mix64(h ^ static_cast<std::uint64_t>(std::llround(v * 1e9)));
+    h = mix64(h ^ static_cast<std::uint64_t>(s.backward));
   }
   char buf[20];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -221,18 +228,29 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
   if (!result.interrupted && options.shard_count == 1) {
     std::vector<EpisodeRecord> all;
     for (const auto& [k, r] : done) all.push_back(r);
-    write_result_tables(options.out_dir, all);
-    write_report(options.out_dir, protocol.name, protocol.description, protocol.methods, all);
-    // a resumed run's manifest counts the wall time of every invocation that completed it
-    double wall_total = result.wall_s;
-    const fs::path manifest = options.out_dir / "manifest.json";
-    if (options.resume && fs::exists(manifest)) {
-      wall_total += read_json(manifest).value("wall_time_s", 0.0);
-    }
-    write_manifest(options.out_dir, protocol, fingerprint, options.threads, wall_total,
-                   all.size());
+    write_run_outputs(protocol, options, std::move(all), result.wall_s);
   }
   return result;
+}
+
+void write_run_outputs(const Protocol& protocol, const HarnessOptions& options,
+                       std::vector<EpisodeRecord> records, double wall_s, int ranks) {
+  // the tables see the records exactly as episodes.csv holds them (fixed decimals), so fresh,
+  // resumed, merged and gathered records give the same bytes
+  const std::string text = format_episodes_csv(std::move(records));
+  std::istringstream in(text);
+  const std::vector<EpisodeRecord> all = parse_episodes_csv(in, "episodes.csv");
+  write_file_atomic(options.out_dir / "episodes.csv", text);
+  write_result_tables(options.out_dir, all);
+  write_report(options.out_dir, protocol.name, protocol.description, protocol.methods, all);
+  // a resumed run's manifest counts the wall time of every invocation that completed it
+  double wall_total = wall_s;
+  const fs::path manifest = options.out_dir / "manifest.json";
+  if (options.resume && fs::exists(manifest)) {
+    wall_total += read_json(manifest).value("wall_time_s", 0.0);
+  }
+  write_manifest(options.out_dir, protocol, protocol_fingerprint(protocol), options.threads,
+                 wall_total, all.size(), ranks);
 }
 
 std::size_t merge_runs(const std::vector<fs::path>& run_dirs, const fs::path& out_dir) {

@@ -56,6 +56,13 @@ std::filesystem::path episodes_file_name(int shard_index, int shard_count);
 HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_runner,
                             const HarnessOptions& options);
 
+// Writes episodes.csv, the tables, report.md and manifest.json of a complete run from all of its
+// records: the end of an unsharded run_benchmark, and of an MPI run on rank 0 with every rank's
+// records. Tables are derived from the records as episodes.csv holds them, so they are the same
+// bytes however the records arrived. `ranks` (MPI processes) is recorded in the manifest.
+void write_run_outputs(const Protocol& protocol, const HarnessOptions& options,
+                       std::vector<EpisodeRecord> records, double wall_s, int ranks = 1);
+
 // Merges the shard files found in `run_dirs` into `out_dir` (episodes.csv, tables, report);
 // duplicate episodes with different results are an error naming the key.
 std::size_t merge_runs(const std::vector<std::filesystem::path>& run_dirs,

@@ -67,6 +67,22 @@ PaperReference load() {
       ref.ablation[f[0]][f[1]][f[4]] = number(f[3], path);
     }
   }
+  {
+    const auto path = dir / "paper_real_world.csv";
+    const auto rows = read_rows(path);  // terrain,setting,unipoint,blind,elevation_map
+    const auto& header = rows[0];
+    if (header.size() < 3) throw std::runtime_error(path.string() + ": expected method columns");
+    ref.real_world_methods.assign(header.begin() + 2, header.end());
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      PaperReference::RealWorldRow row;
+      row.terrain = rows[r].at(0);
+      row.setting = rows[r].size() > 1 ? rows[r][1] : "";
+      for (std::size_t c = 2; c < header.size() && c < rows[r].size(); ++c) {
+        if (!rows[r][c].empty()) row.successes[header[c]] = static_cast<int>(number(rows[r][c], path));
+      }
+      ref.real_world.push_back(row);
+    }
+  }
   return ref;
 }
 

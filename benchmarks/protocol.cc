@@ -76,7 +76,8 @@ std::vector<EvalCondition> read_conditions(const ConfigNode& node) {
 }  // namespace
 
 std::size_t Protocol::episodes_per_method() const {
-  return conditions.size() * terrains.size() * levels.size() *
+  const std::size_t tiles = settings.empty() ? terrains.size() * levels.size() : settings.size();
+  return conditions.size() * tiles *
          static_cast<std::size_t>(training_seeds) * static_cast<std::size_t>(envs) *
          static_cast<std::size_t>(rollouts);
 }
@@ -133,13 +134,32 @@ Protocol read_protocol(const ConfigNode& root) {
       p.methods.push_back(ms);
     }
   }
-  const auto terrains = r.child("terrains");
-  if (!terrains) root.fail("required key 'terrains' is missing (a list of terrain names or 'all')");
-  p.terrains = read_terrains(*terrains);
-  if (auto l = r.child("levels")) {
-    p.levels = read_levels(*l);
+  if (auto s = r.child("settings")) {
+    // exact-value tiles replace the terrain x level grid
+    if (r.has("terrains") || r.has("levels")) {
+      root.fail("give either 'settings' (exact-value tiles) or 'terrains'/'levels', not both");
+    }
+    std::set<std::string> names;
+    for (const ConfigNode& e : s->elements()) {
+      ExactSetting setting = read_exact_setting(e);
+      if (!names.insert(setting.name).second) e.fail("duplicate setting '" + setting.name + "'");
+      p.settings.push_back(std::move(setting));
+    }
+    if (p.settings.empty()) s->fail("expected at least one setting");
+    for (const ExactSetting& setting : p.settings) p.terrains.push_back(setting.name);
+    p.levels = {-1};
   } else {
-    p.levels = {kNumLevels - 1};  // the paper's table: the hardest level
+    const auto terrains = r.child("terrains");
+    if (!terrains) {
+      root.fail("required key 'terrains' is missing (a list of terrain names or 'all'; or "
+                "'settings' for exact-value tiles)");
+    }
+    p.terrains = read_terrains(*terrains);
+    if (auto l = r.child("levels")) {
+      p.levels = read_levels(*l);
+    } else {
+      p.levels = {kNumLevels - 1};  // the paper's table: the hardest level
+    }
   }
   if (auto c = r.child("conditions")) {
     p.conditions = read_conditions(*c);
@@ -167,7 +187,9 @@ std::vector<EpisodeSpec> plan_episodes(const Protocol& p) {
   plan.reserve(p.methods.size() * p.episodes_per_method());
   for (const MethodSpec& m : p.methods) {
     for (const EvalCondition& c : p.conditions) {
-      for (const std::string& t : p.terrains) {
+      for (std::size_t ti = 0; ti < p.terrains.size(); ++ti) {
+        const std::string& t = p.terrains[ti];
+        const bool backward = !p.settings.empty() && p.settings[ti].backward;
         for (int level : p.levels) {
           for (int seed = 0; seed < p.training_seeds; ++seed) {
             for (int env = 0; env < p.envs; ++env) {
@@ -184,7 +206,7 @@ std::vector<EpisodeSpec> plan_episodes(const Protocol& p) {
                   h = mix64(h ^ part);
                 }
                 s.episode_seed = h;
-                s.command_vx_mps = p.command_vx_mps;
+                s.command_vx_mps = backward ? -p.command_vx_mps : p.command_vx_mps;
                 plan.push_back(std::move(s));
               }
             }

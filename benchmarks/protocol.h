@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "benchmarks/episode.h"
+#include "benchmarks/exact_setting.h"
 #include "core/config_yaml.h"
 #include "sensors/degradation.h"
 
@@ -35,6 +36,8 @@ struct Protocol {
   std::vector<MethodSpec> methods;
   std::vector<std::string> terrains;  // in the paper's order when "all"
   std::vector<int> levels;
+  // instead of terrains x levels: tiles at exact parameter values (level -1 in episodes.csv)
+  std::vector<ExactSetting> settings;
   std::vector<EvalCondition> conditions;
   int training_seeds = 5;   // checkpoints per method
   int envs = 100;           // environments per seed
@@ -53,7 +56,8 @@ Protocol read_protocol(const ConfigNode& root);
 std::filesystem::path protocols_dir();
 
 // Every episode of the protocol, in canonical order (method, condition, terrain, level, seed,
-// env, rollout), with its seed. The episode seed ignores the method, so methods are compared on
+// env, rollout), with its seed; with settings, (method, condition, setting, seed, env, rollout)
+// and a backward setting's command is -command_vx_mps. The episode seed ignores the method, so methods are compared on
 // identical episodes.
 std::vector<EpisodeSpec> plan_episodes(const Protocol& protocol);
 

@@ -14,11 +14,14 @@
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
+#include "benchmarks/realworld_table.h"
+#include "benchmarks/report_plots.h"
 #include "benchmarks/result_tables.h"
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 #include "core/version.h"
 #include "policies/network_kind.h"
+#include "terrains/difficulty_table.h"
 
 namespace unipoint {
 std::string format_report(const std::string& protocol_name, const std::string& description,
@@ -88,23 +91,43 @@ std::string format_report(const std::string& protocol_name, const std::string& d
   }
   md << "\nPer-level rates: `success_by_level.csv`; degradation: `degradation.csv`; ablation "
         "metrics: `ablation_metrics.csv`; how this run was made: `manifest.json`.\n";
+  // figures and the real-world table only where the run has what they show, so earlier reports
+  // keep their bytes
+  const std::vector<ReportPlot> plots = report_plots(records);
+  if (!plots.empty()) {
+    md << "\n## Figures\n\n";
+    for (const ReportPlot& p : plots) md << "![" << p.alt << "](" << p.file << ")\n\n";
+  }
+  if (has_exact_settings(records)) md << "\n" << realworld_markdown(records);
   return md.str();
 }
 
 void write_report(const std::filesystem::path& dir, const std::string& protocol_name,
                   const std::string& description, const std::vector<MethodSpec>& methods,
                   const std::vector<EpisodeRecord>& records) {
+  write_report_plots(dir, records);
   write_file_atomic(dir / "report.md", format_report(protocol_name, description, methods, records));
 }
 
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
-                    std::size_t episodes) {
+                    std::size_t episodes, int ranks) {
   const BuildInfo b = build_info();
   nlohmann::json methods = nlohmann::json::array();
   for (const auto& m : protocol.methods) methods.push_back({{"name", m.name}, {"policy", m.spec}});
   std::vector<std::string> conditions;
   for (const auto& c : protocol.conditions) conditions.push_back(c.name);
+  nlohmann::json settings = nlohmann::json::array();
+  for (const ExactSetting& s : protocol.settings) {
+    nlohmann::json values = nlohmann::json::object();
+    const auto ranges = difficulty_ranges(s.type);
+    for (std::size_t i = 0; i < ranges.size() && i < s.values.size(); ++i) {
+      values[std::string(ranges[i].parameter)] = s.values[i];
+    }
+    settings.push_back({{"name", s.name}, {"terrain", terrain_type_name(s.type)},
+                        {"values", values}, {"exact_parameters", true},
+                        {"direction", s.backward ? "backward" : "forward"}});
+  }
   const std::time_t t = std::time(nullptr);
   char when[32];
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
@@ -118,6 +141,7 @@ void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
       {"methods", methods},
       {"episodes", episodes},
       {"threads", threads},
+      {"mpi_ranks", ranks},
       {"wall_time_s", wall_s},
       {"finished_utc", when},
       {"machine", machine_description()},
@@ -126,6 +150,7 @@ void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                  {"bullet", b.bullet_version + " (" + b.bullet_precision + ")"},
                  {"embree", b.embree_version}}},
   };
+  if (!settings.empty()) m["protocol"]["settings"] = settings;
   write_file_atomic(dir / "manifest.json", m.dump(2) + "\n");
 }
 

@@ -21,8 +21,9 @@ void write_report(const std::filesystem::path& dir, const std::string& protocol_
                   const std::string& description, const std::vector<MethodSpec>& methods,
                   const std::vector<EpisodeRecord>& records);
 
+// `threads` per process; `ranks` MPI processes (1 without MPI).
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
-                    std::size_t episodes);
+                    std::size_t episodes, int ranks = 1);
 
 }  // namespace unipoint

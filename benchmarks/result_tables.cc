@@ -8,6 +8,7 @@
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
+#include "benchmarks/realworld_table.h"
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 
@@ -44,12 +45,12 @@ std::vector<std::string> methods_of(const std::vector<EpisodeRecord>& records) {
   return out;
 }
 
+}  // namespace
+
 const std::set<std::string>& degradation_terrains() {
   static const std::set<std::string> t = {"stairs", "beam", "stones", "barrier"};
   return t;
 }
-
-}  // namespace
 
 const std::vector<std::string>& paper_terrain_order() {
   static const std::vector<std::string> order = {"stairs", "platform", "gap",   "slope",
@@ -202,6 +203,7 @@ void write_result_tables(const std::filesystem::path& dir, const std::vector<Epi
   write_file_atomic(dir / "success_by_level.csv", success_by_level_csv(sorted));
   write_file_atomic(dir / "degradation.csv", degradation_csv(sorted));
   write_file_atomic(dir / "ablation_metrics.csv", ablation_metrics_csv(sorted));
+  if (has_exact_settings(sorted)) write_file_atomic(dir / "realworld.csv", realworld_csv(sorted));
 }
 
 }  // namespace unipoint

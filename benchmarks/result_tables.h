@@ -4,6 +4,7 @@
 // are excluded from n and counted in their own column; policy faults count as failures.
 
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,8 +25,12 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records);
 // illegal-contact ratio, with the paper's quoted values beside.
 std::string ablation_metrics_csv(const std::vector<EpisodeRecord>& records);
 
-// Writes all four (atomically) into `dir`.
+// Writes all four (atomically) into `dir`, and realworld.csv (benchmarks/realworld_table.h) when
+// the run has exact-value settings.
 void write_result_tables(const std::filesystem::path& dir, const std::vector<EpisodeRecord>& records);
+
+// The terrains that degradation.csv pools over (the paper's four exteroception-heavy ones).
+const std::set<std::string>& degradation_terrains();
 
 // The terrains in the paper's column order.
 const std::vector<std::string>& paper_terrain_order();

@@ -113,6 +113,7 @@ TerrainMesh generate_tile(const TerrainParams& params, std::uint64_t seed, int l
   TerrainMetadata& m = mesh.meta;
   m.type = std::string(terrain_type_name(type));
   m.level = level;
+  m.exact_parameters = level == -1;
   m.terrain_flag = terrain_index(type);
   m.seed = seed;
   const std::vector<DifficultyRange> ranges = difficulty_ranges(type);

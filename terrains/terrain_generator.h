@@ -37,7 +37,8 @@ TerrainParams params_for_level(TerrainType type, int level);
 
 // The tile of `params`. `seed` picks the random layout (only `discrete` has one; the same seed
 // gives the same layout at every level, so levels differ only in difficulty); `level` is stored
-// in the metadata (-1 for exact-parameter tiles). The mesh is validated before it is returned.
+// in the metadata (-1 for exact-parameter tiles, which also get meta.exact_parameters = true).
+// The mesh is validated before it is returned.
 TerrainMesh generate_tile(const TerrainParams& params, std::uint64_t seed, int level = -1,
                           const TrackLayout& layout = {});
 // generate_tile(params_for_level(type, level), seed, level, layout).

@@ -52,6 +52,10 @@ struct TrackBounds {
 struct TerrainMetadata {
   std::string type;                   // "stairs", ..., "barrier", or "custom"
   int level = -1;                     // 0..9; -1 when built from exact parameters or a file
+  bool exact_parameters = false;      // difficulty values set directly (between or beyond the
+                                      // levels, e.g. a real-world setting), not a level's
+  int direction = +1;                 // +1: walked in +x from the -x end; -1: walked backward
+                                      // in -x from the +x end (reverse_track_direction)
   int terrain_flag = -1;              // the critic's terrain-type flag: type index 0..7, -1 custom
   std::uint64_t seed = 0;             // seed of the random layout (used by `discrete`)
   std::vector<NamedValue> difficulty; // the paper's difficulty parameter(s) of the type

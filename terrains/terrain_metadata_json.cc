@@ -57,6 +57,8 @@ std::string metadata_to_json(const TerrainMesh& mesh, std::string_view mesh_file
   j["units"] = "SI: m, s, rad";
   j["type"] = m.type;
   j["level"] = m.level;
+  j["exact_parameters"] = m.exact_parameters;
+  j["direction"] = m.direction;
   j["terrain_flag"] = m.terrain_flag;
   j["seed"] = m.seed;
   j["difficulty"] = named_values(m.difficulty);
@@ -104,6 +106,14 @@ void metadata_from_json(std::string_view text, const std::string& source, Terrai
   if (!type.is_string()) fail(source, "type", "expected a string");
   m.type = type.get<std::string>();
   m.level = j.contains("level") ? static_cast<int>(number(j, "level", source)) : -1;
+  if (j.contains("exact_parameters")) {
+    if (!j.at("exact_parameters").is_boolean()) fail(source, "exact_parameters", "expected true or false");
+    m.exact_parameters = j.at("exact_parameters").get<bool>();
+  }
+  if (j.contains("direction")) {
+    m.direction = static_cast<int>(number(j, "direction", source));
+    if (m.direction != 1 && m.direction != -1) fail(source, "direction", "expected 1 or -1");
+  }
   m.terrain_flag =
       j.contains("terrain_flag") ? static_cast<int>(number(j, "terrain_flag", source)) : -1;
   if (j.contains("seed")) {

@@ -17,6 +17,14 @@ Block pit_floor(const TrackLayout& layout, double x0, double x1) {
   return make_plate(x0, x1, -half, half, layout.base_z_m, SurfaceKind::kPitFloor);
 }
 
+void reverse_track_direction(TerrainMesh* mesh) {
+  TerrainMetadata& m = mesh->meta;
+  const double mirror = m.bounds.x_min + m.bounds.x_max;  // x -> mirror - x
+  m.start.x = mirror - m.start.x;
+  m.goal_x = mirror - m.goal_x;
+  m.direction = -m.direction;
+}
+
 void require_positive(std::string_view what, std::string_view name, double value) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     std::ostringstream s;

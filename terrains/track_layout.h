@@ -42,6 +42,13 @@ Block pit_floor(const TrackLayout& layout, double x0, double x1);
 TerrainMesh assemble_track(const TrackLayout& layout, const TrackSection& section,
                            std::string_view what);
 
+// The same track walked the other way (backward under a -v_x command): the spawn and the goal
+// line are mirrored about the middle of the tile's x extent, the heading stays +x, and
+// meta.direction becomes -1. The triangles are unchanged; on a symmetric section (stairs up and
+// down) the backward walk meets the same obstacle as the forward one. Both ends are ground at
+// z = 0, so the spawn height stays valid.
+void reverse_track_direction(TerrainMesh* mesh);
+
 // Throws std::runtime_error "<what>: <name> = <value>; expected a positive value" unless
 // value > 0 and finite.
 void require_positive(std::string_view what, std::string_view name, double value);

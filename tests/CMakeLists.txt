@@ -20,3 +20,15 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+
+# `mpirun -np 2 unipoint bench` writes the same bytes as one process (tables, report, figures)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint)
+  add_test(NAME benchmarks.mpi_bench_2_ranks_equals_1_process
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/mpi_bench_equal.sh
+                   $<TARGET_FILE:unipoint> ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/testdata/mpi_tiny.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_bench)
+  set_tests_properties(benchmarks.mpi_bench_2_ranks_equals_1_process PROPERTIES TIMEOUT 600
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

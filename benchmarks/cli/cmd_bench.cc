@@ -7,7 +7,9 @@
 #include "benchmarks/cli/command_registry.h"
 #include "benchmarks/env_runner.h"
 #include "benchmarks/harness.h"
+#include "benchmarks/harness_mpi.h"
 #include "benchmarks/protocol.h"
+#include "core/mpi_comm.h"
 
 namespace unipoint::cli {
 namespace {
@@ -69,23 +71,32 @@ void run_bench(const BenchArgs& a) {
   o.shard_count = shard_count;
   o.stop = &g_stop;
 
-  std::cerr << "bench: protocol '" << protocol.name << "', " << protocol.methods.size()
-            << " method(s) x " << protocol.episodes_per_method() << " episodes, shard "
-            << shard_index << "/" << shard_count << ", " << o.threads << " thread(s) -> "
-            << o.out_dir.string() << "\n";
+  // under mpirun/srun the ranks are the shards (benchmarks/harness_mpi.h); rank 0 speaks
+  const bool speaks = mpi::rank() == 0;
+  if (speaks) {
+    std::cerr << "bench: protocol '" << protocol.name << "', " << protocol.methods.size()
+              << " method(s) x " << protocol.episodes_per_method() << " episodes, ";
+    if (mpi::size() > 1) {
+      std::cerr << mpi::size() << " MPI ranks";
+    } else {
+      std::cerr << "shard " << shard_index << "/" << shard_count;
+    }
+    std::cerr << ", " << o.threads << " thread(s) each -> " << o.out_dir.string() << "\n";
+  }
   const auto shared = make_env_runner_shared(protocol, env);  // fails before any episode runs
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  const HarnessResult r = run_benchmark(
+  const HarnessResult r = run_benchmark_over_ranks(
       protocol, [&](int w) { return std::make_unique<EnvEpisodeRunner>(shared, w); }, o);
-  std::cerr << "bench: " << r.ran << " episodes run, " << r.already_done
+  if (speaks) std::cerr << "bench: " << r.ran << " episodes run, " << r.already_done
             << " resumed, " << r.planned << " planned; " << r.wall_s << " s ("
             << (r.wall_s > 0 ? 3600.0 * static_cast<double>(r.ran) / r.wall_s : 0.0)
             << " episodes/h)\n";
   if (r.interrupted) {
-    std::cerr << "bench: interrupted; continue with the same command and --resume\n";
+    if (speaks) std::cerr << "bench: interrupted; continue with the same command and --resume\n";
     throw std::runtime_error("interrupted");
   }
+  if (!speaks) return;  // rank 0 wrote the joint outputs
   std::cout << o.out_dir.string() << "\n";
 }
 

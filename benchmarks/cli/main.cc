@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "benchmarks/cli/command_registry.h"
+#include "core/mpi_comm.h"
 #include "core/version.h"
 #include "policies/torch_runtime.h"
 
@@ -25,6 +26,12 @@ void print_version() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // under mpirun/srun every rank runs the same command (bench shards over ranks, train averages
+  // gradients); a plain start stays a single process and never touches MPI
+  unipoint::mpi::init_if_launched(&argc, &argv);
+  struct MpiFinalizer {
+    ~MpiFinalizer() { unipoint::mpi::finalize(); }  // on every way out of main
+  } mpi_finalizer;
   CLI::App app{"UniPoint Bench: humanoid locomotion over hard terrain with simulated LiDAR and "
                "depth cameras"};
   app.require_subcommand(0, 1);
@@ -39,6 +46,8 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     // subcommands run from parse callbacks; their errors land here
     std::cerr << "unipoint: error: " << e.what() << "\n";
+    // a failure on one rank must not leave the others blocked in a collective forever
+    if (unipoint::mpi::size() > 1) unipoint::mpi::abort_all(1);
     return 1;
   }
   if (show_version) {
