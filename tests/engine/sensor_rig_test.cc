@@ -168,8 +168,10 @@ TEST(SensorRig, ThinBarrierVisibleInTokensNotInTheHeightMap) {
 
 // The head LiDAR (pitched 85 deg forward) covers the ground right in front of the feet, where
 // the next footholds are: count its returns in the 0.3 x 0.3 m patch ahead of each toe.
-TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
+// Returns the counts per foot; with self-occlusion the torso and legs hide part of that ground.
+std::vector<int> returns_ahead_of_the_toes(bool self_occlusion) {
   EnvConfig cfg;
+  cfg.sensors.self_occlusion = self_occlusion;
   cfg.domain_randomization = false;
   cfg.obs_noise.enabled = false;
   cfg.simulate_sensors = true;
@@ -179,7 +181,8 @@ TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
   env.reset(tile, 0, Eigen::Vector3d::Zero());
   for (int i = 0; i < 3; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));  // one full sweep
   const std::vector<Point>* frame = env.sensors()->latest_frame_B(PointSource::kLidar);
-  ASSERT_NE(frame, nullptr);
+  if (frame == nullptr) throw std::runtime_error("no LiDAR frame");
+  std::vector<int> counts;
   const Eigen::Isometry3d X_BW = env.state().X_WB.inverse();
   for (const FootState& foot : env.state().feet) {
     const Eigen::Vector3d sole_B = X_BW * foot.X_WF.translation();
@@ -191,9 +194,21 @@ TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
         ++hits;
       }
     }
-    std::cout << "LiDAR returns in the 0.3 x 0.3 m ahead of the foot at y = " << sole_B.y() << ": " << hits << "\n";
-    EXPECT_GE(hits, 5) << "foot at y = " << sole_B.y();
+    std::cout << "LiDAR returns in the 0.3 x 0.3 m ahead of the foot at y = " << sole_B.y()
+              << (self_occlusion ? " (self-occlusion on): " : ": ") << hits << "\n";
+    counts.push_back(hits);
   }
+  return counts;
+}
+
+TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
+  const auto clear = returns_ahead_of_the_toes(false);
+  for (int hits : clear) EXPECT_GE(hits, 5);
+  // with self-occlusion the torso lies between the head and that ground (0 returns at this
+  // commit: the front camera, not the LiDAR, sees the next footholds then)
+  const auto occluded = returns_ahead_of_the_toes(true);
+  ASSERT_EQ(occluded.size(), clear.size());
+  for (std::size_t f = 0; f < clear.size(); ++f) EXPECT_LT(occluded[f], clear[f]);
 }
 
 TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }
