@@ -1,8 +1,10 @@
 # unipoint_benchmarks: protocols, the evaluation harness, episodes.csv, tables and reports.
 unipoint_library(unipoint_benchmarks
-  SOURCES env_perf.cc env_runner.cc episode.cc episodes_csv.cc harness.cc paper_reference.cc
+  SOURCES env_perf.cc env_runner.cc episode.cc episode_video.cc episodes_csv.cc harness.cc
+          paper_reference.cc
           peers/mujoco_robot.cc protocol.cc report.cc result_tables.cc success_stats.cc
-  PUBLIC_DEPS unipoint_core unipoint_engine unipoint_policies unipoint_sensors unipoint_terrains
+  PUBLIC_DEPS unipoint_core unipoint_engine unipoint_policies unipoint_render unipoint_sensors
+              unipoint_terrains
   PRIVATE_DEPS nlohmann_json::nlohmann_json unipoint::mujoco)
 target_compile_definitions(unipoint_benchmarks PRIVATE
   UNIPOINT_PROTOCOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/protocols"

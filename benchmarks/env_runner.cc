@@ -36,7 +36,8 @@ Policy& EnvEpisodeRunner::policy_for(const std::string& method, int seed) {
   return *slot;
 }
 
-EpisodeRecord EnvEpisodeRunner::run(const EpisodeSpec& spec) {
+EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
+                                            const EpisodeObserver& observer) {
   const EpisodeKey& k = spec.key;
   Policy& policy = policy_for(k.method, k.seed);
   const TerrainTile& tile = shared_->tile_for(k);
@@ -62,9 +63,11 @@ EpisodeRecord EnvEpisodeRunner::run(const EpisodeSpec& spec) {
       rec.note = pr.message;
       break;
     }
+    if (observer) observer({env_, obs_, policy, false});
     for (int i = 0; i < kNumActions; ++i) action(i) = actions_.actions.data[static_cast<std::size_t>(i)];
     end = env_.step(action).termination;
   }
+  if (observer) observer({env_, obs_, policy, true});
   switch (end) {
     case Termination::kGoal: rec.outcome = EpisodeEnd::kSuccess; break;
     case Termination::kFall:

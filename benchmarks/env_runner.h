@@ -3,6 +3,7 @@
 // evaluation episode per call, on the protocol's tile at the protocol's command, ending at the
 // goal line, a fall, or the tile's time limit.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -34,10 +35,24 @@ TerrainTile make_setting_terrain_tile(const ExactSetting& setting, std::uint64_t
 // seed index, so "policies/checkpoints/blind_s{seed}.ckpt" names one checkpoint per seed.
 std::string policy_spec_for_seed(const std::string& spec, int seed);
 
+// What an episode observer sees at each control step: the environment before the step, the
+// observation the policy acted on, and the policy (for its attention). `final` marks the one call
+// after the last step.
+struct EpisodeStepView {
+  const Env& env;
+  const Observation& obs;
+  const Policy& policy;
+  bool final = false;
+};
+using EpisodeObserver = std::function<void(const EpisodeStepView&)>;
+
 class EnvEpisodeRunner : public EpisodeRunner {
  public:
   EnvEpisodeRunner(std::shared_ptr<const EnvRunnerShared> shared, int worker);
-  EpisodeRecord run(const EpisodeSpec& spec) override;
+  EpisodeRecord run(const EpisodeSpec& spec) override { return run_observed(spec, nullptr); }
+  // The same episode (bit for bit: the observer only reads) with `observer`, when set, called
+  // after each act() and once at the end; the renderer replays episodes through it.
+  EpisodeRecord run_observed(const EpisodeSpec& spec, const EpisodeObserver& observer);
 
  private:
   Policy& policy_for(const std::string& method, int seed);

@@ -6,3 +6,6 @@ unipoint_library(unipoint_engine
   PUBLIC_DEPS unipoint_core unipoint_robots unipoint_sensors unipoint_terrains Eigen3::Eigen
   PRIVATE_DEPS unipoint::bullet)
 target_compile_definitions(unipoint_engine PRIVATE UNIPOINT_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/robots")
+
+# off-screen rendering and video: a library of its own (unipoint_render), see engine/render/
+add_subdirectory(render)

@@ -6,6 +6,7 @@
 
 #include "benchmarks/cli/command_registry.h"
 #include "benchmarks/env_runner.h"
+#include "benchmarks/episode_video.h"
 #include "benchmarks/harness.h"
 #include "benchmarks/harness_mpi.h"
 #include "benchmarks/protocol.h"
@@ -32,6 +33,7 @@ struct BenchArgs {
   bool resume = false;
   std::string shard = "0/1";
   std::string video = "none";
+  int video_max = 5;
   std::string env_config;
 };
 
@@ -54,10 +56,6 @@ void run_bench(const BenchArgs& a) {
     protocol.methods = methods;
   }
   if (protocol.methods.empty()) throw std::runtime_error(protocol.source.string() + ": no methods");
-  if (a.video != "none") {
-    throw std::runtime_error("--video " + a.video +
-                             ": the off-screen renderer (issue 11) is not built yet; use --video none");
-  }
   const auto [shard_index, shard_count] = parse_shard(a.shard);
   EnvConfig env;
   if (!a.env_config.empty()) env = read_env_config(ConfigNode::load_file(a.env_config));
@@ -84,6 +82,7 @@ void run_bench(const BenchArgs& a) {
     std::cerr << ", " << o.threads << " thread(s) each -> " << o.out_dir.string() << "\n";
   }
   const auto shared = make_env_runner_shared(protocol, env);  // fails before any episode runs
+  if (a.video != "none") check_video_support();
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const HarnessResult r = run_benchmark_over_ranks(
@@ -97,6 +96,11 @@ void run_bench(const BenchArgs& a) {
     throw std::runtime_error("interrupted");
   }
   if (!speaks) return;  // rank 0 wrote the joint outputs
+  // videos only after the run, by replaying the chosen episodes: --video none costs nothing
+  if (a.video != "none") {
+    write_benchmark_videos(protocol, shared, r.episodes_file, o.out_dir, a.video, a.video_max,
+                           EpisodeVideoOptions{});
+  }
   std::cout << o.out_dir.string() << "\n";
 }
 
@@ -119,6 +123,9 @@ CommandRegistrar bench_registrar(10, "bench", [](CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--video", args->video, "failures|all|none")
       ->check(CLI::IsMember({"failures", "all", "none"}))->capture_default_str();
+  sub->add_option("--video-max", args->video_max,
+                  "Most videos written (plan order), into OUT/videos/")
+      ->check(CLI::NonNegativeNumber)->capture_default_str();
   sub->add_option("--env-config", args->env_config, "Environment YAML (default: the paper's)");
   sub->callback([args] { run_bench(*args); });
 });

@@ -13,6 +13,7 @@ set(perf_libs_point_pipeline unipoint_sensors)
 set(perf_libs_env unipoint_benchmarks)
 # the sensor benchmark sets our ray casting beside bare Embree calls
 set(perf_libs_sensor unipoint_engine unipoint::embree)
+set(perf_libs_render unipoint_render)
 
 file(GLOB perf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_perf.cc)
 foreach(source ${perf_sources})

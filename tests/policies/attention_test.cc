@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "policies/network_policy.h"
+
+namespace unipoint {
+namespace {
+
+// Tokens scattered in front of the robot, the last `padded` of them masked out.
+Observation token_observation(int padded) {
+  Observation obs;
+  const ObsFieldMask m = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+                         field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask);
+  obs.allocate(1, m);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  for (float& x : obs.proprio_history.data) x = 0.1f * u(rng);
+  obs.command.data = {1.0f, 0.0f, 0.0f};
+  for (int t = 0; t < kNumTokens; ++t) {
+    for (int k = 0; k < 3; ++k) obs.tokens.data[4 * t + k] = u(rng);
+    obs.tokens.data[4 * t + 3] = static_cast<float>(t / kTokensPerFrame) / (kTokenFrames - 1);
+    obs.token_mask.data[t] = t < kNumTokens - padded ? 1.0f : 0.0f;
+  }
+  return obs;
+}
+
+TEST(LastAttention, SoftmaxOverValidTokensOnBothForwardPaths) {
+  const Observation obs = token_observation(37);
+  std::vector<std::vector<float>> per_path;
+  for (bool fast : {true, false}) {
+    auto policy = open_policy("unipoint", 4);
+    auto* net = dynamic_cast<NetworkPolicy*>(policy.get());
+    ASSERT_NE(net, nullptr);
+    net->set_fast_path(fast);
+    ActionBatch out;
+    ASSERT_TRUE(policy->act_mean(obs, &out).ok());
+    per_path.push_back(policy->last_attention());
+  }
+  for (const auto& a : per_path) {
+    ASSERT_EQ(a.size(), static_cast<std::size_t>(kNumTokens));
+    double sum = 0;
+    for (int t = 0; t < kNumTokens; ++t) {
+      EXPECT_GE(a[t], 0.0f);
+      if (t >= kNumTokens - 37) {
+        EXPECT_EQ(a[t], 0.0f) << "padded token " << t;
+      }
+      sum += a[t];
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-4);
+  }
+  // the Eigen and the torch forward agree on the weights as they do on the actions
+  for (int t = 0; t < kNumTokens; ++t) EXPECT_NEAR(per_path[0][t], per_path[1][t], 1e-5) << t;
+}
+
+TEST(LastAttention, EmptyForPoliciesWithoutCrossAttention) {
+  auto policy = open_policy("blind", 1);
+  Observation obs;
+  obs.allocate(1, policy->inputs().fields);
+  ActionBatch out;
+  ASSERT_TRUE(policy->act_mean(obs, &out).ok());
+  EXPECT_TRUE(policy->last_attention().empty());
+}
+
+}  // namespace
+}  // namespace unipoint
