@@ -63,31 +63,34 @@ std::string format_report(const std::string& protocol_name, const std::string& d
     c.second += 1;
     if (r.outcome == EpisodeEnd::kSuccess) c.first += 1;
   }
-  md << "## Success rate (%) at the hardest level evaluated: ours [95% CI] (paper)\n\n| method |";
-  for (const auto& t : paper_terrain_order()) md << " " << t << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < paper_terrain_order().size(); ++i) md << "---|";
-  md << "\n";
-  const PaperReference& paper = paper_reference();
-  for (const auto& [method, terrains] : cells) {
-    md << "| " << method << " (level " << hardest[method] << ") |";
-    for (const auto& t : paper_terrain_order()) {
-      const auto it = terrains.find(t);
-      const auto ref = paper.success(method, t);
-      if (it == terrains.end()) {
-        md << " — |";
-        continue;
-      }
-      const RateEstimate e = wilson_interval(it->second.first, it->second.second);
-      md << " " << format_pct(e.rate) << " [" << format_pct(e.low) << ", " << format_pct(e.high) << "] n=" << e.n;
-      if (ref) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, " (%.1f)", *ref);
-        md << buf;
-      }
-      md << " |";
-    }
+  // runs of exact-value settings only (level -1) have no level to tabulate here
+  if (!cells.empty()) {
+    md << "## Success rate (%) at the hardest level evaluated: ours [95% CI] (paper)\n\n| method |";
+    for (const auto& t : paper_terrain_order()) md << " " << t << " |";
+    md << "\n|---|";
+    for (std::size_t i = 0; i < paper_terrain_order().size(); ++i) md << "---|";
     md << "\n";
+    const PaperReference& paper = paper_reference();
+    for (const auto& [method, terrains] : cells) {
+      md << "| " << method << " (level " << hardest[method] << ") |";
+      for (const auto& t : paper_terrain_order()) {
+        const auto it = terrains.find(t);
+        const auto ref = paper.success(method, t);
+        if (it == terrains.end()) {
+          md << " — |";
+          continue;
+        }
+        const RateEstimate e = wilson_interval(it->second.first, it->second.second);
+        md << " " << format_pct(e.rate) << " [" << format_pct(e.low) << ", " << format_pct(e.high) << "] n=" << e.n;
+        if (ref) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, " (%.1f)", *ref);
+          md << buf;
+        }
+        md << " |";
+      }
+      md << "\n";
+    }
   }
   md << "\nPer-level rates: `success_by_level.csv`; degradation: `degradation.csv`; ablation "
         "metrics: `ablation_metrics.csv`; how this run was made: `manifest.json`.\n";
