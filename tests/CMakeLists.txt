@@ -16,8 +16,16 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
   add_test(NAME core.mpi_comm_ranks_2
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                    $<TARGET_FILE:mpi_comm_ranks> 2)
+  # OpenMPI's dlopen'ed components leak at MPI_Finalize from frames LSan cannot name (the
+  # modules are closed by then), so no suppression by library can match: under the sanitizers
+  # these ranks check addresses and UB but not leaks
+  set(UNIPOINT_MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  if(UNIPOINT_SANITIZE)
+    list(APPEND UNIPOINT_MPI_TEST_ENV
+         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:detect_stack_use_after_return=1")
+  endif()
   set_tests_properties(core.mpi_comm_ranks_2 PROPERTIES TIMEOUT 120
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
 
@@ -29,6 +37,6 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint)
                    ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/testdata/mpi_tiny.yaml
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_bench)
   set_tests_properties(benchmarks.mpi_bench_2_ranks_equals_1_process PROPERTIES TIMEOUT 600
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
