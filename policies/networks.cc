@@ -1,6 +1,7 @@
 #include "policies/networks.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace unipoint::nets {
@@ -236,6 +237,7 @@ ActorCriticImpl::ActorCriticImpl(const NetworkConfig& config) : config_(config) 
   proprio_inv_std_ = register_buffer("proprio_norm_inv_std", torch::ones({kProprioInput}));
   privileged_mean_ = register_buffer("privileged_norm_mean", torch::zeros({kPrivilegedDim}));
   privileged_inv_std_ = register_buffer("privileged_norm_inv_std", torch::ones({kPrivilegedDim}));
+  norm_clip_ = register_buffer("norm_clip", torch::full({1}, std::numeric_limits<float>::infinity()));
   proprio_ = register_module("proprio", Mlp(proprio_in, std::vector<std::int64_t>{kState, kState}, true));
   std::int64_t trunk_in = kState;
   if (uses_points(k)) {
@@ -318,19 +320,21 @@ ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
 }
 
 torch::Tensor ActorCriticImpl::critic(const TorchObs& obs) {
-  const torch::Tensor privileged = (obs.privileged - privileged_mean_) * privileged_inv_std_;
+  const torch::Tensor privileged =
+      ((obs.privileged - privileged_mean_) * privileged_inv_std_).clamp(-norm_clip_, norm_clip_);
   return critic_->forward(torch::cat({normalized_proprio(obs), privileged}, 1));
 }
 
 torch::Tensor ActorCriticImpl::normalized_proprio(const TorchObs& obs) const {
-  return (proprio_input(obs) - proprio_mean_) * proprio_inv_std_;
+  return ((proprio_input(obs) - proprio_mean_) * proprio_inv_std_).clamp(-norm_clip_, norm_clip_);
 }
 
 void ActorCriticImpl::set_normalization(const torch::Tensor& proprio_mean,
                                         const torch::Tensor& proprio_std,
                                         const torch::Tensor& privileged_mean,
-                                        const torch::Tensor& privileged_std) {
+                                        const torch::Tensor& privileged_std, float clip) {
   torch::NoGradGuard no_grad;
+  norm_clip_.fill_(clip);
   proprio_mean_.copy_(proprio_mean);
   proprio_inv_std_.copy_(1.0 / proprio_std);
   privileged_mean_.copy_(privileged_mean);

@@ -151,10 +151,14 @@ class ActorCriticImpl : public torch::nn::Module {
   torch::Tensor critic(const TorchObs& obs);  // [B, 1]
   const NetworkConfig& config() const { return config_; }
   // The running normalization of the proprio input [378] (history then command) and of the
-  // privileged vector [282]: x <- (x - mean) / std. Identity until a trainer sets it; stored in
-  // checkpoints as buffers.
+  // privileged vector [282]: x <- clamp((x - mean) / std, -clip, clip). Identity (and no clip)
+  // until a trainer sets it; stored in checkpoints as buffers. The clip matters: a component that
+  // barely varies (gravity while standing) has a tiny std, and the first fall would otherwise
+  // feed the network values in the hundreds.
   void set_normalization(const torch::Tensor& proprio_mean, const torch::Tensor& proprio_std,
-                         const torch::Tensor& privileged_mean, const torch::Tensor& privileged_std);
+                         const torch::Tensor& privileged_mean, const torch::Tensor& privileged_std,
+                         float clip);
+  float norm_clip() const { return norm_clip_.item<float>(); }
   const torch::Tensor& proprio_norm_mean() const { return proprio_mean_; }
   const torch::Tensor& proprio_norm_inv_std() const { return proprio_inv_std_; }
   ObsFieldMask actor_fields() const;
@@ -168,7 +172,7 @@ class ActorCriticImpl : public torch::nn::Module {
   torch::Tensor normalized_proprio(const TorchObs& obs) const;
 
   NetworkConfig config_;
-  torch::Tensor proprio_mean_, proprio_inv_std_, privileged_mean_, privileged_inv_std_;
+  torch::Tensor proprio_mean_, proprio_inv_std_, privileged_mean_, privileged_inv_std_, norm_clip_;
   Mlp proprio_{nullptr};
   PointEncoder points_{nullptr};
   CrossAttention cross_{nullptr};

@@ -244,7 +244,8 @@ class Trainer {
     net_->set_normalization(from_vector(proprio_stats_.mean_float()),
                             from_vector(proprio_stats_.std_for_normalization()),
                             from_vector(privileged_stats_.mean_float()),
-                            from_vector(privileged_stats_.std_for_normalization()));
+                            from_vector(privileged_stats_.std_for_normalization()),
+                            static_cast<float>(config_.ppo.normalized_clip));
   }
 
   // One PPO iteration: rollout, advantages, update. Returns the log row.
@@ -546,9 +547,23 @@ class Trainer {
     return m;
   }
 
+  // Every rank must hold the same weights (same start, same averaged gradients); a checksum
+  // compared over ranks at each checkpoint turns a silent divergence into an error.
+  void check_ranks_agree() {
+    if (ranks_ == 1) return;
+    double local = 0;
+    for (const auto& p : net_->parameters()) local += p.to(torch::kFloat64).abs().sum().item<double>();
+    std::vector<double> sum{local};
+    sum_over_ranks(&sum);
+    if (sum[0] != local * ranks_)
+      throw std::runtime_error("iteration " + std::to_string(iteration_) +
+                               ": the MPI ranks' weights differ (gradient averaging is broken)");
+  }
+
   // Saves the state (rank 0 writes; every rank's environment state is gathered to it), then
   // starts every environment's next episode.
   void checkpoint() {
+    check_ranks_agree();
     const std::vector<std::string> per_rank = mpi::gather_strings_to_root(venv_state_json().dump());
     if (rank_ == 0) {
       nlohmann::json state = {
@@ -636,7 +651,9 @@ class Trainer {
       iteration_ = st.at("iteration").get<int>();
       env_steps_ = st.at("env_steps").get<std::int64_t>();
       wall_time_s_ = st.at("wall_time_s").get<double>();
-      learning_rate_ = st.at("learning_rate").get<double>();
+      // the adaptive schedule's rate is state; a fixed one is the configuration's
+      if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
+        learning_rate_ = st.at("learning_rate").get<double>();
       stats_from_json(st.at("proprio_stats"), &proprio_stats_);
       stats_from_json(st.at("privileged_stats"), &privileged_stats_);
       const nlohmann::json& mine = st.at("envs").at(static_cast<std::size_t>(rank_));

@@ -158,6 +158,7 @@ struct NetworkPolicy::Impl {
     UniPointFastWeights w;
     w.proprio_mean = vector_of(net->proprio_norm_mean());
     w.proprio_inv_std = vector_of(net->proprio_norm_inv_std());
+    w.norm_clip = net->norm_clip();
     w.embed = layer("points.embed");
     for (int i = 0; i < 2; ++i) {
       const std::string a = "points.attention" + std::to_string(i + 1);

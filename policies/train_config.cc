@@ -39,6 +39,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   r.read("epochs", &c.epochs);
   r.read("normalize_advantages", &c.normalize_advantages);
   r.read("normalize_observations", &c.normalize_observations);
+  r.read("normalized_clip", &c.normalized_clip);
   r.finish();
   auto check = [&](bool ok, const char* key, const char* expected) {
     if (!ok) fail_at(node, key, expected);
@@ -50,6 +51,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   check(c.steps_per_env >= 1, "steps_per_env", "expected at least 1 step per environment");
   check(c.minibatches >= 1, "minibatches", "expected at least 1 minibatch");
   check(c.epochs >= 1, "epochs", "expected at least 1 epoch");
+  check(c.normalized_clip > 0, "normalized_clip", "expected a clip > 0");
   return c;
 }
 

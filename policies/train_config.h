@@ -40,6 +40,7 @@ struct PpoConfig {
   // running mean / std of the actor's proprio input and the critic's privileged vector, updated
   // from every rollout and stored in the network (identity for an untrained one)
   bool normalize_observations = true;
+  double normalized_clip = 5.0;  // normalized inputs are clamped to +-this
 };
 
 struct TrainConfig {

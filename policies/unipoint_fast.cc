@@ -70,7 +70,7 @@ void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs,
   const std::size_t hist = static_cast<std::size_t>(kProprioHistory) * kProprioDim;
   in.head(hist) = Eigen::Map<const Eigen::VectorXf>(obs.proprio_history.data.data() + env * hist, hist);
   in.tail(kCommandDim) = Eigen::Map<const Eigen::VectorXf>(obs.command.data.data() + env * kCommandDim, kCommandDim);
-  in = (in - w.proprio_mean).cwiseProduct(w.proprio_inv_std);
+  in = (in - w.proprio_mean).cwiseProduct(w.proprio_inv_std).cwiseMax(-w.norm_clip).cwiseMin(w.norm_clip);
   Eigen::VectorXf s = dense(w.proprio[0], in);
   elu_inplace(s);
   s = dense(w.proprio[1], s);

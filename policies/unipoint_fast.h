@@ -27,6 +27,7 @@ struct UniPointFastWeights {
   } attention[2];
   int heads = 2;                             // self-attention heads (16 wide)
   Eigen::VectorXf proprio_mean, proprio_inv_std;  // input normalization (378), as the torch net
+  float norm_clip = 0;                             // |normalized input| bound (inf: none)
   DenseLayer proprio[2];                     // 378 -> 512 -> 512
   DenseLayer query;                          // 512 -> 16 x 32
   std::vector<RowMatrixXf> key;              // 16 x [32 (query side), 32 (point side)]

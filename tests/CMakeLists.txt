@@ -40,3 +40,13 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint)
     ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+
+# `mpirun -np 2 unipoint train`: two ranks train one policy (gradients averaged, weights checked)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint)
+  add_test(NAME policies.mpi_train_2_ranks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/policies/mpi_train.sh
+                   $<TARGET_FILE:unipoint> ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/mpi_train)
+  set_tests_properties(policies.mpi_train_2_ranks PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

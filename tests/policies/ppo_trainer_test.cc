@@ -1,0 +1,198 @@
+// The PPO trainer end to end on tiny runs: defaults equal the paper's table, resuming from a
+// checkpoint gives the same network as not stopping, simulation threads do not change it,
+// and bad input gets errors naming what was wrong. Networks are compared by what
+// they compute (actions, log-std and values on a fixed batch of observations, bit for bit), so
+// this file needs no torch headers.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/random_stream.h"
+#include "policies/network_policy.h"
+#include "policies/ppo_trainer.h"
+#include "policies/training_log.h"
+
+namespace unipoint {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("unipoint_ppo_" + name);
+  std::filesystem::remove_all(d);
+  return d;
+}
+
+TrainConfig tiny(int iterations, int checkpoint_every) {
+  TrainConfig c = default_train_config(NetworkKind::kBlind);
+  c.num_envs = 8;
+  c.threads = 1;
+  c.iterations = iterations;
+  c.checkpoint_every = checkpoint_every;
+  c.ppo.steps_per_env = 8;
+  c.ppo.epochs = 2;
+  return c;
+}
+
+TrainSummary train(const TrainConfig& c, const std::filesystem::path& dir, bool resume) {
+  TrainOptions o;
+  o.out_dir = dir;
+  o.resume = resume;
+  o.progress = false;
+  return run_training(c, o);
+}
+
+// What a checkpoint's network computes on a fixed batch of 4 observations (values of the size
+// real observations have): mean actions, log-std and values, concatenated.
+std::vector<float> outputs(const std::filesystem::path& ckpt) {
+  auto p = NetworkPolicy::load_checkpoint(ckpt, NetworkKind::kBlind);
+  Observation obs;
+  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+                              field_bit(ObsField::kPrivileged);
+  obs.allocate(4, fields);
+  RandomEngine rng = make_stream(7, 0, 0, StreamPurpose::kGeneric);
+  for (FloatTensor* t : {&obs.proprio_history, &obs.command, &obs.privileged})
+    for (float& x : t->data) x = static_cast<float>(normal(rng, 0.0, 2.0));
+  ActionBatch a;
+  EXPECT_TRUE(p->act_mean(obs, &a).ok());
+  std::vector<float> out = a.actions.data;
+  const FloatTensor ls = p->log_std(obs), v = p->value(obs);
+  out.insert(out.end(), ls.data.begin(), ls.data.end());
+  out.insert(out.end(), v.data.begin(), v.data.end());
+  return out;
+}
+
+void expect_same_network(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::vector<float> oa = outputs(a), ob = outputs(b);
+  ASSERT_EQ(oa.size(), ob.size());
+  EXPECT_EQ(0, std::memcmp(oa.data(), ob.data(), oa.size() * sizeof(float)));
+}
+
+TEST(TrainConfig, DefaultsAreThePapersTable) {
+  // benchmarks/reference/paper_ppo.csv is the paper's table copied verbatim
+  std::istringstream csv(read_file(std::filesystem::path(UNIPOINT_SOURCE_DIR) /
+                                   "benchmarks/reference/paper_ppo.csv"));
+  std::map<std::string, std::string> paper;
+  for (std::string line; std::getline(csv, line);) {
+    const auto comma = line.find(',');
+    if (comma != std::string::npos) paper[line.substr(0, comma)] = line.substr(comma + 1);
+  }
+  const TrainConfig c = default_train_config(NetworkKind::kBlind);
+  EXPECT_DOUBLE_EQ(c.ppo.learning_rate, std::stod(paper.at("learning_rate")));
+  EXPECT_DOUBLE_EQ(c.ppo.gamma, std::stod(paper.at("gamma")));
+  EXPECT_DOUBLE_EQ(c.ppo.gae_lambda, std::stod(paper.at("gae_lambda")));
+  EXPECT_DOUBLE_EQ(c.ppo.clip_range, std::stod(paper.at("clip_range")));
+  EXPECT_DOUBLE_EQ(c.ppo.grad_norm_cap, std::stod(paper.at("grad_norm_cap")));
+  EXPECT_DOUBLE_EQ(c.ppo.entropy_coef, std::stod(paper.at("entropy_coef")));
+  EXPECT_DOUBLE_EQ(c.ppo.value_loss_coef, std::stod(paper.at("value_loss_coef")));
+  EXPECT_EQ(c.ppo.steps_per_env, std::stoi(paper.at("steps_per_env")));
+  EXPECT_EQ(c.ppo.minibatches, std::stoi(paper.at("minibatches")));
+  EXPECT_EQ(c.ppo.epochs, std::stoi(paper.at("epochs")));
+  EXPECT_FLOAT_EQ(kLogStdMin, -6.0f);
+  EXPECT_FLOAT_EQ(kLogStdMax, 2.0f);
+  // the policy kind decides whether sensors run
+  EXPECT_FALSE(default_train_config(NetworkKind::kBlind).env.simulate_sensors);
+  EXPECT_TRUE(default_train_config(NetworkKind::kUniPoint).env.simulate_sensors);
+  EXPECT_TRUE(default_train_config(NetworkKind::kDepthCnn).env.simulate_sensors);
+}
+
+TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
+  auto message = [](const std::string& yaml) {
+    try {
+      read_train_config(ConfigNode::parse(yaml, "train.yaml"));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("ppo:\n  learnig_rate: 0.1\n").find("train.yaml:2"), 0u) << message("ppo:\n  learnig_rate: 0.1\n");
+  EXPECT_NE(message("ppo:\n  learnig_rate: 0.1\n").find("learnig_rate"), std::string::npos);
+  EXPECT_NE(message("policy: walker\n").find("policy"), std::string::npos);
+  EXPECT_NE(message("ppo:\n  gamma: 1.5\n").find("ppo.gamma"), std::string::npos);
+  EXPECT_NE(message("ppo:\n  schedule: cosine\n").find("fixed"), std::string::npos);
+  EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
+}
+
+TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
+  const auto straight = fresh_dir("straight"), resumed = fresh_dir("resumed");
+  train(tiny(4, 2), straight, false);
+  const TrainSummary first = train(tiny(2, 2), resumed, false);
+  EXPECT_EQ(first.iterations_done, 2);
+  TrainConfig more = tiny(4, 2);
+  more.threads = 2;  // threads may change between sessions without changing results
+  const TrainSummary second = train(more, resumed, true);
+  EXPECT_EQ(second.iterations_done, 4);
+  EXPECT_EQ(second.env_steps, 4 * 8 * 8);
+  expect_same_network(straight / "policy.ckpt", resumed / "policy.ckpt");
+  // the log holds each iteration once, with the same numbers apart from timings
+  const LogTable a = read_training_log(straight / "log.csv"), b = read_training_log(resumed / "log.csv");
+  ASSERT_EQ(a.rows.size(), 4u);
+  ASSERT_EQ(b.rows.size(), 4u);
+  for (const char* col : {"iteration", "env_steps", "mean_step_reward", "value_loss", "approx_kl", "mean_level"})
+    for (std::size_t i = 0; i < 4; ++i)
+      EXPECT_EQ(a.rows[i][a.column(col)], b.rows[i][b.column(col)]) << col << " row " << i;
+  // the card and the curve are written
+  EXPECT_TRUE(std::filesystem::exists(resumed / "training_card.md"));
+  EXPECT_NE(read_file(resumed / "learning_curve.svg").find("<polyline"), std::string::npos);
+  // the checkpoint says how it was made
+  const CheckpointMeta meta = read_checkpoint_meta(resumed / "policy.ckpt");
+  EXPECT_EQ(meta.steps, 4 * 8 * 8);
+  EXPECT_EQ(meta.network, "blind");
+}
+
+TEST(PpoTrainer, SimulationThreadsDoNotChangeTheWeights) {
+  const auto one = fresh_dir("threads1"), two = fresh_dir("threads2");
+  TrainConfig c = tiny(2, 2);
+  train(c, one, false);
+  c.threads = 2;
+  train(c, two, false);
+  expect_same_network(one / "policy.ckpt", two / "policy.ckpt");
+}
+
+TEST(PpoTrainer, ResumeErrorsSayWhatIsWrong) {
+  const auto empty = fresh_dir("empty");
+  std::filesystem::create_directories(empty);
+  try {
+    train(tiny(2, 1), empty, true);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("trainer_state.pt"), std::string::npos) << e.what();
+  }
+  const auto dir = fresh_dir("other_kind");
+  train(tiny(1, 1), dir, false);
+  TrainConfig other = tiny(2, 1);
+  other.policy = NetworkKind::kHeightSampling;
+  finalize_train_config(&other);
+  try {
+    train(other, dir, true);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'blind'"), std::string::npos) << e.what();
+  }
+  TrainConfig more_envs = tiny(2, 1);
+  more_envs.num_envs = 16;
+  EXPECT_THROW(train(more_envs, dir, true), std::runtime_error);
+}
+
+TEST(PpoTrainer, ADivergingRunStopsAndKeepsTheLastGoodCheckpoint) {
+  const auto dir = fresh_dir("diverge");
+  TrainConfig c = tiny(1, 1);
+  train(c, dir, false);
+  const std::string good = read_file(dir / "policy.ckpt");
+  c.iterations = 6;
+  c.ppo.learning_rate = 1e12;  // Adam steps of 1e12 blow the weights up within an update or two
+  EXPECT_THROW(train(c, dir, true), TrainingDiverged);
+  // the checkpoint on disk is one that was written before the divergence, and loads
+  const CheckpointMeta meta = read_checkpoint_meta(dir / "policy.ckpt");
+  EXPECT_GE(meta.steps, 8 * 8);
+  for (float x : outputs(dir / "policy.ckpt")) EXPECT_TRUE(std::isfinite(x));
+  (void)good;
+}
+
+}  // namespace
+}  // namespace unipoint
