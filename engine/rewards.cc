@@ -1,5 +1,6 @@
 #include "engine/rewards.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace unipoint {
@@ -37,6 +38,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("impact_threshold_mps2", &p.impact_threshold_mps2);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
+  r.read("only_positive_total", &p.only_positive_total);
   r.finish();
   for (double s : {p.sigma_v_mps, p.sigma_w_radps, p.sigma_g, p.sigma_h_m}) {
     if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
@@ -112,6 +114,8 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
     out.weighted[k] = p.weight[k] * t[k];
     out.total += out.weighted[k];
   }
+  // the weighted terms stay as they are (logs show them); only the sum the learner sees is clipped
+  if (p.only_positive_total) out.total = std::max(0.0, out.total);
   return out;
 }
 

@@ -51,6 +51,11 @@ struct RewardParams {
   double impact_threshold_mps2 = 60.0;
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
+  // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
+  // paper's table is a plain sum). Training turns it on: with the plain sum, a flailing robot
+  // collects about -23 per step (mostly foot impact) against under +1 of tracking, so the first
+  // PPO run learned that falling sooner pays (policies/checkpoints/README.md).
+  bool only_positive_total = false;
 };
 
 // Reads {weights: {lin_vel_xy: ..}, sigma_v_mps, ..., slope_aligned_velocity, foot_sole_scan}.

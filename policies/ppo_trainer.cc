@@ -259,7 +259,7 @@ class Trainer {
     std::vector<float> actions_flat;
     std::vector<std::uint8_t> forward_command(static_cast<std::size_t>(N), 0);
     double episodes = 0, episode_return = 0, episode_length = 0, successes = 0, falls = 0;
-    double forward_episodes = 0;
+    double forward_episodes = 0, reward_total = 0;
     std::vector<torch::Tensor> actions, log_probs, values, means, log_stds;
     std::vector<std::vector<torch::Tensor>> obs_steps(kNumObsFields);
     for (int t = 0; t < T; ++t) {
@@ -294,6 +294,7 @@ class Trainer {
       const std::vector<float> v_now = to_vector(v);
       for (int e = 0; e < N; ++e) {
         float reward = r.reward[static_cast<std::size_t>(e)];
+        reward_total += reward;  // what the learner sees (after only_positive_total, if on)
         // a time-out is a truncation, not a terminal state: credit the value of continuing
         if (r.timeout[static_cast<std::size_t>(e)])
           reward += static_cast<float>(config_.ppo.gamma) * v_now[static_cast<std::size_t>(e)];
@@ -353,7 +354,7 @@ class Trainer {
 
     // statistics over all ranks
     std::vector<double> sums{episodes, episode_return, episode_length, successes, falls,
-                             forward_episodes};
+                             forward_episodes, reward_total};
     for (double x : ro.reward_terms) sums.push_back(x);
     for (TerrainType type : kAllTerrainTypes) {
       double level_sum = 0, count = 0;
@@ -376,12 +377,10 @@ class Trainer {
     row.emplace_back("learn_s", learn_s);
     row.emplace_back("sim_steps_per_s", total_steps / std::max(1e-9, sim_s));
     row.emplace_back("train_steps_per_s", total_steps / std::max(1e-9, sim_s + learn_s));
-    double step_reward = 0;
-    for (int k = 0; k < kNumRewardTerms; ++k) step_reward += sums[6 + static_cast<std::size_t>(k)];
-    row.emplace_back("mean_step_reward", step_reward / total_steps);
+    row.emplace_back("mean_step_reward", sums[6] / total_steps);
     for (int k = 0; k < kNumRewardTerms; ++k)
       row.emplace_back("reward_" + std::string(reward_term_name(static_cast<RewardTerm>(k))),
-                       sums[6 + static_cast<std::size_t>(k)] / total_steps);
+                       sums[7 + static_cast<std::size_t>(k)] / total_steps);
     const double n_ep = sums[0];
     auto per_episode = [&](double x) { return n_ep > 0 ? x / n_ep : std::nan(""); };
     row.emplace_back("episodes", n_ep);
@@ -390,7 +389,7 @@ class Trainer {
     row.emplace_back("success_rate", sums[5] > 0 ? sums[3] / sums[5] : std::nan(""));
     row.emplace_back("fall_rate", per_episode(sums[4]));
     double all_levels = 0, all_count = 0;
-    std::size_t k = 6 + kNumRewardTerms;
+    std::size_t k = 7 + kNumRewardTerms;
     for (TerrainType type : kAllTerrainTypes) {
       const double level_sum = sums[k++], count = sums[k++];
       row.emplace_back("level_" + std::string(terrain_type_name(type)), count > 0 ? level_sum / count : std::nan(""));

@@ -8,7 +8,9 @@
 //   sim_s, learn_s                      wall time of the rollout and of the PPO update
 //   sim_steps_per_s, train_steps_per_s  env control steps per second of simulation alone and of
 //                                       the whole iteration
-//   mean_step_reward, reward_<term>     per control step, averaged over the rollout (weighted)
+//   mean_step_reward                    the total reward the learner saw per control step (after
+//                                       rewards.only_positive_total when on)
+//   reward_<term>                       each weighted term per control step (never clipped)
 //   episodes, mean_episode_return, mean_episode_length_s, success_rate, fall_rate
 //                                       over the episodes that ended in this iteration
 //                                       (success: crossed the goal line, among the episodes

@@ -20,3 +20,12 @@ ppo:
   desired_kl: 0.01
 curriculum:
   max_initial_level: 0
+env:
+  rewards:
+    # legged_gym's only_positive_rewards clip exists (only_positive_total) but stays off: at the
+    # start every step of a flailing robot is negative (about -23, of it -15 foot impact), so the
+    # clip would give PPO zero reward everywhere. The first run, without it, learned to fall fast.
+    # Open question for the next run: the foot-impact term's size (policies/checkpoints/README.md).
+    only_positive_total: false
+  sensors:
+    self_occlusion: true   # the robot's own links block and drop rays (point and depth policies)

@@ -28,6 +28,23 @@ TEST(Rewards, PerfectTrackingAtRest) {
   EXPECT_DOUBLE_EQ(b.total, 0.6 + 0.3 + 0.5);
 }
 
+TEST(Rewards, OnlyPositiveTotalClipsTheSumNotTheTerms) {
+  RewardInputs in = standing();
+  // a jump from rest at full torque and speed: action-rate, effort and velocity penalties
+  in.action = Eigen::VectorXd::Constant(23, 3.0);
+  in.torque_normalized = Eigen::VectorXd::Constant(23, 1.0);
+  in.velocity_normalized = Eigen::VectorXd::Constant(23, 1.0);
+  RewardParams p;
+  const auto plain = compute_rewards(p, in);
+  ASSERT_LT(plain.total, 0.0);
+  p.only_positive_total = true;
+  const auto clipped = compute_rewards(p, in);
+  EXPECT_EQ(clipped.total, 0.0);
+  for (int k = 0; k < kNumRewardTerms; ++k) EXPECT_EQ(clipped.weighted[k], plain.weighted[k]);
+  // a positive total passes unchanged
+  EXPECT_EQ(compute_rewards(p, standing()).total, compute_rewards(RewardParams{}, standing()).total);
+}
+
 TEST(Rewards, TrackingKernelsByHand) {
   RewardInputs in = standing();
   in.command_velocity_W = Eigen::Vector3d(1.0, 0.0, 0.0);

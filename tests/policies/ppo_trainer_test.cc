@@ -118,6 +118,17 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
 }
 
+TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
+  const TrainConfig c = read_train_config(ConfigNode::load_file(
+      std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs/unified.yaml"));
+  EXPECT_EQ(c.num_envs, 64);
+  EXPECT_EQ(c.ppo.schedule, LearningRateSchedule::kAdaptive);
+  EXPECT_FALSE(c.env.rewards.only_positive_total);  // the paper's plain sum (see the file)
+  EXPECT_TRUE(c.env.sensors.self_occlusion);
+  EXPECT_EQ(c.curriculum.max_initial_level, 0);
+  EXPECT_TRUE(c.env.domain_randomization);  // the paper's recipe keeps every randomization on
+}
+
 TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
   const auto straight = fresh_dir("straight"), resumed = fresh_dir("resumed");
   train(tiny(4, 2), straight, false);
