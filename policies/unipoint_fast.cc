@@ -70,7 +70,12 @@ void unipoint_fast_forward(const UniPointFastWeights& w, const Observation& obs,
   const std::size_t hist = static_cast<std::size_t>(kProprioHistory) * kProprioDim;
   in.head(hist) = Eigen::Map<const Eigen::VectorXf>(obs.proprio_history.data.data() + env * hist, hist);
   in.tail(kCommandDim) = Eigen::Map<const Eigen::VectorXf>(obs.command.data.data() + env * kCommandDim, kCommandDim);
-  in = (in - w.proprio_mean).cwiseProduct(w.proprio_inv_std).cwiseMax(-w.norm_clip).cwiseMin(w.norm_clip);
+  // element by element: the normalization vectors are allocated in torch_policies.cc, compiled
+  // without AVX, so they are only 16-byte aligned and must not meet Eigen's aligned AVX loads
+  for (Eigen::Index i = 0; i < in.size(); ++i) {
+    const float x = (in[i] - w.proprio_mean[i]) * w.proprio_inv_std[i];
+    in[i] = std::min(std::max(x, -w.norm_clip), w.norm_clip);
+  }
   Eigen::VectorXf s = dense(w.proprio[0], in);
   elu_inplace(s);
   s = dense(w.proprio[1], s);
