@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "benchmarks/cli/command_registry.h"
+#include "benchmarks/cli/stop_signal.h"
 #include "benchmarks/env_runner.h"
 #include "benchmarks/episode_video.h"
 #include "benchmarks/harness.h"
@@ -14,15 +15,6 @@
 
 namespace unipoint::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-void on_signal(int) {
-  // first signal: finish the running episodes and write; a second one kills as usual
-  g_stop = true;
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 struct BenchArgs {
   std::string protocol = "quick";
@@ -67,7 +59,7 @@ void run_bench(const BenchArgs& a) {
   o.resume = a.resume;
   o.shard_index = shard_index;
   o.shard_count = shard_count;
-  o.stop = &g_stop;
+  o.stop = &stop_flag();
 
   // under mpirun/srun the ranks are the shards (benchmarks/harness_mpi.h); rank 0 speaks
   const bool speaks = mpi::rank() == 0;
@@ -83,8 +75,7 @@ void run_bench(const BenchArgs& a) {
   }
   const auto shared = make_env_runner_shared(protocol, env);  // fails before any episode runs
   if (a.video != "none") check_video_support();
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_stop_signal();
   const HarnessResult r = run_benchmark_over_ranks(
       protocol, [&](int w) { return std::make_unique<EnvEpisodeRunner>(shared, w); }, o);
   if (speaks) std::cerr << "bench: " << r.ran << " episodes run, " << r.already_done

@@ -9,20 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "benchmarks/cli/command_registry.h"
+#include "benchmarks/cli/stop_signal.h"
 #include "core/atomic_file.h"
 #include "core/mpi_comm.h"
 #include "policies/ppo_trainer.h"
 
 namespace unipoint::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-void on_signal(int) {
-  g_stop = true;
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-}
 
 struct TrainArgs {
   std::string policy;
@@ -104,9 +97,8 @@ void run_train(const TrainArgs& a) {
   TrainOptions o;
   o.out_dir = dir;
   o.resume = resume;
-  o.stop_requested = &g_stop;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  o.stop_requested = &stop_flag();
+  install_stop_signal();
   if (mpi::rank() == 0)
     std::cerr << "train: " << network_kind_info(config.policy).name << ", " << config.num_envs
               << " environments x " << mpi::size() << " rank(s), " << config.threads
