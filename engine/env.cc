@@ -272,10 +272,7 @@ void Env::physics_substep() {
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     const Eigen::Vector3d v =
         (state_.feet[f].X_WF.translation() - prev_sole_W_[f]) / config_.physics_dt_s;
-    const double acc = (v - prev_sole_velocity_W_[f]).norm() / config_.physics_dt_s;
-    state_.feet[f].acceleration_mps2 = std::max(state_.feet[f].acceleration_mps2, acc);
     state_.feet[f].velocity_W = v;
-    prev_sole_velocity_W_[f] = v;
   }
   if (rig_) {
     const double t1 = static_cast<double>(substep_) * config_.physics_dt_s;
@@ -313,7 +310,9 @@ StepResult Env::step(const Eigen::VectorXd& action) {
                                                 a.default_action_q, q_min_, q_max_));
   std::fill(state_.body_contact.begin(), state_.body_contact.end(), 0);
   std::fill(contact_force_sum_.begin(), contact_force_sum_.end(), 0.0);
-  for (auto& f : state_.feet) f.acceleration_mps2 = 0.0;
+  for (std::size_t f = 0; f < state_.feet.size(); ++f) {
+    prev_sole_velocity_W_[f] = state_.feet[f].velocity_W;
+  }
   for (int k = 0; k < config_.substeps; ++k) {
     physics_substep();
     if (k == config_.substeps - 2) delayed_state_ = state_;
@@ -329,6 +328,12 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     state_.feet[f].contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
     state_.feet[f].normal_force_n = contact_force_sum_[f] / config_.substeps;
+    // The foot-impact reward's a_f is the sole's mean acceleration over the control step, the
+    // rate at which every reward term is evaluated. A 5 ms second difference would resolve a rigid
+    // landing into one substep (a foot stopping from 0.5 m/s reads 100 m/s^2, over the 60 m/s^2
+    // threshold) and made impact ~70% of a flailing robot's reward in the first training run.
+    state_.feet[f].acceleration_mps2 =
+        (state_.feet[f].velocity_W - prev_sole_velocity_W_[f]).norm() / config_.control_dt_s();
   }
 
   if (rig_) rig_->end_control_step(torso_B_);

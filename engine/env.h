@@ -113,7 +113,7 @@ class Env {
 
   RobotState state_;
   RobotState delayed_state_;  // the state one substep before the end of the control step
-  std::vector<Eigen::Vector3d> prev_sole_velocity_W_;
+  std::vector<Eigen::Vector3d> prev_sole_velocity_W_;  // at the end of the previous control step
   std::vector<Eigen::Vector3d> prev_sole_W_;  // sole positions before the substep (scratch)
   Eigen::VectorXd q_min_, q_max_;             // driven joints' position limits (rad)
   std::vector<double> contact_force_sum_;

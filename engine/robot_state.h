@@ -12,7 +12,7 @@ namespace unipoint {
 struct FootState {
   Eigen::Isometry3d X_WF = Eigen::Isometry3d::Identity();  // sole frame: centre of the sole, z up
   Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();    // of the sole centre, m/s
-  double acceleration_mps2 = 0.0;  // largest |a| of the sole centre over the control step
+  double acceleration_mps2 = 0.0;  // |mean a| of the sole centre over the control step, m/s^2
   bool contact = false;            // touched the terrain during the control step
   double normal_force_n = 0.0;     // mean contact normal force over the control step
 };

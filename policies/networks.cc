@@ -268,6 +268,12 @@ ActorCriticImpl::ActorCriticImpl(const NetworkConfig& config) : config_(config) 
   critic_ = register_module("critic", Mlp(proprio_in + kPrivilegedDim, std::vector<std::int64_t>{512, 512, 256, 1}, false));
 }
 
+void ActorCriticImpl::scale_mean_head(float scale) {
+  torch::NoGradGuard no_grad;
+  mean_head_->weight.mul_(scale);
+  mean_head_->bias.zero_();
+}
+
 ObsFieldMask ActorCriticImpl::actor_fields() const {
   return network_kind_info(config_.kind).actor_fields;
 }

@@ -161,6 +161,8 @@ class ActorCriticImpl : public torch::nn::Module {
   float norm_clip() const { return norm_clip_.item<float>(); }
   const torch::Tensor& proprio_norm_mean() const { return proprio_mean_; }
   const torch::Tensor& proprio_norm_inv_std() const { return proprio_inv_std_; }
+  // Multiplies the mean head's weights by `scale` and zeroes its bias (a trainer's initialization).
+  void scale_mean_head(float scale);
   ObsFieldMask actor_fields() const;
   int num_tokens() const;
   // Cross-attention weights of the last actor() [B, heads, N]; undefined without cross-attention.

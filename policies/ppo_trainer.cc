@@ -1,9 +1,9 @@
 // PPO in libtorch (policies/ppo_trainer.h): rollouts on a VecEnv, GAE, clipped surrogate and
 // value losses, Adam, gradients averaged over MPI ranks, checkpoints that resume exactly.
 //
-// Simulation (VecEnv, `threads`) and learning (torch, `learn_threads`, default 1) alternate:
-// rollout, then update. With one torch thread the weights are the same for any simulation
-// thread count (tests/policies/ppo_trainer_test.cc compares them).
+// Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
+// default 1) alternate: rollout, then update. With one BLAS thread the weights are the same for
+// any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
 
 #include <torch/torch.h>
 
@@ -155,7 +155,7 @@ class Trainer {
  public:
   Trainer(const TrainConfig& config, const TrainOptions& options)
       : config_(config), options_(options), rank_(mpi::rank()), ranks_(mpi::size()) {
-    set_torch_threads(config_.learn_threads);
+    set_torch_threads(1, config_.learn_threads);
     const EnvConfig& env = config_.env;
     const std::filesystem::path robot_yaml = env.robot_yaml.empty() ? default_robot_yaml() : env.robot_yaml;
     robot_ = std::make_shared<const RobotAsset>(load_robot(robot_yaml));
@@ -173,6 +173,7 @@ class Trainer {
     venv_ = std::make_unique<VecEnv>(robot_, grid_, vc);
     policy_ = std::make_unique<NetworkPolicy>(config_.network, config_.seed);
     net_ = &policy_->module();
+    net_->scale_mean_head(config_.mean_head_init_scale);  // a resume then loads the trained weights
     optimizer_ = std::make_unique<torch::optim::Adam>(
         net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).betas({0.9, 0.999}));
     learning_rate_ = config_.ppo.learning_rate;

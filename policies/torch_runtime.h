@@ -14,8 +14,13 @@ struct TorchRuntimeInfo {
 
 TorchRuntimeInfo torch_runtime_info();
 
-// Sets libtorch's intra-op thread count (1 for the batch-1 latency figures).
+// Sets libtorch's intra-op thread count (1 for the batch-1 latency figures), and OpenBLAS's.
 void set_torch_threads(int threads);
+// Separately: torch's own intra-op threads (element-wise ops, reductions) and the threads OpenBLAS
+// splits each matrix product over. The PPO update of the paper's MLPs is almost all GEMMs, and
+// measured on this 2-core VM (blind, 1,536 samples x 5 epochs) it took 0.72 s with (1, 2),
+// 1.07 s with (1, 1) and 1.03 s with (2, 1).
+void set_torch_threads(int intra_op_threads, int blas_threads);
 
 // For latency measurements and deployment-like runs: `threads` intra-op threads, and glibc malloc
 // told to keep freed blocks instead of returning every tensor above 128 KiB to the kernel (each

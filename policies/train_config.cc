@@ -101,7 +101,10 @@ TrainConfig read_train_config(const ConfigNode& node) {
       else m->fail("expected 'state_independent' or 'state_dependent', got '" + s + "'");
     }
     nr.read("init_log_std", &c.network.init_log_std);
+    nr.read("mean_head_init_scale", &c.mean_head_init_scale);
     nr.finish();
+    if (!(c.mean_head_init_scale >= 0.0f && c.mean_head_init_scale <= 1.0f))
+      fail_at(*n, "mean_head_init_scale", "expected a factor in [0, 1]");
   }
   if (auto n = r.child("ppo")) c.ppo = read_ppo_config(*n);
   if (auto n = r.child("env")) c.env = read_env_config(*n);

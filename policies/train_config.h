@@ -50,12 +50,17 @@ struct TrainConfig {
   // The paper trains 4096 environments on a GPU; a 2-core machine affords far fewer per update.
   int num_envs = 64;
   int threads = 2;          // simulation threads
-  // torch intra-op threads of the policy forward and the PPO update. 1 keeps the weights
-  // independent of every thread count: measured here, 2 torch threads already change the low
-  // bits of a batch-32 forward (OpenBLAS blocks differently), and on this 2-core machine they
-  // made the update 16x slower while the simulation threads were busy. More are allowed for a
-  // many-core machine that accepts thread-dependent bits.
+  // OpenBLAS threads of the policy forward and the PPO update (torch's own ops stay on one
+  // thread). 1 keeps the weights independent of every thread count. 2 made the blind update 1.5x
+  // faster on this idle 2-core VM (the simulation threads sleep while it runs), but the weights
+  // then differ in their low bits from a 1-thread run (measured after 3 iterations); a run with
+  // the same learn_threads repeats itself. Torch intra-op threads were slower here (1.03 s
+  // against 1.07 s at 1 and 0.72 s with 2 BLAS threads).
   int learn_threads = 1;
+  // The actor's mean head starts with its weights times this and a zero bias, so that the first
+  // actions are the default standing pose plus exploration noise. With torch's plain init the
+  // untrained mean is a random posture (|a| ~0.4 per joint) and every first episode is a fall.
+  float mean_head_init_scale = 0.01f;
   int iterations = 1500;    // a run stops after this many PPO iterations in total
   int checkpoint_every = 50;  // iterations; also at SIGINT/SIGTERM and at the end
   int keep_snapshot_every = 500;  // iterations whose checkpoint is kept as a numbered file
@@ -65,7 +70,7 @@ struct TrainConfig {
 };
 
 // Reads {policy, seed, num_envs, threads, iterations, checkpoint_every, keep_snapshot_every,
-// network: {log_std_mode, init_log_std}, ppo: {...}, env: {...read_env_config},
+// network: {log_std_mode, init_log_std, mean_head_init_scale}, ppo: {...}, env: {...read_env_config},
 // curriculum: {max_initial_level}}. Unknown keys are errors naming the file and key.
 TrainConfig read_train_config(const ConfigNode& node);
 // The defaults of the unified recipe for `policy` (environment sensors follow the policy's inputs).

@@ -69,6 +69,32 @@ TEST(Env, ScriptedCollapseTerminatesAsAFall) {
   EXPECT_TRUE(t == Termination::kFall || t == Termination::kIllegalContact) << to_string(t);
 }
 
+// The foot-impact reward reads a_f = |v_f(t) - v_f(t - 20 ms)| / 20 ms, the sole's mean
+// acceleration over the control step; a standing foot reads ~0 and a squatting robot's feet move.
+TEST(Env, FootAccelerationIsTheSolesMeanOverTheControlStep) {
+  const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
+  Env env(robot(), quiet_config(), 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+  for (int i = 0; i < 50; ++i) env.step(zero);
+  for (const auto& f : env.state().feet) EXPECT_LT(f.acceleration_mps2, 0.5);
+  Eigen::VectorXd squat = Eigen::VectorXd::Zero(kNumActions);
+  for (int i : {3, 9}) squat(i) = 10.0;
+  for (int i : {0, 6}) squat(i) = -10.0;
+  double largest = 0;
+  for (int i = 0; i < 40; ++i) {
+    std::vector<Eigen::Vector3d> before;
+    for (const auto& f : env.state().feet) before.push_back(f.velocity_W);
+    if (env.step(squat).done()) break;
+    for (std::size_t f = 0; f < before.size(); ++f) {
+      const FootState& foot = env.state().feet[f];
+      EXPECT_NEAR(foot.acceleration_mps2, (foot.velocity_W - before[f]).norm() / 0.02, 1e-9);
+      largest = std::max(largest, foot.acceleration_mps2);
+    }
+  }
+  EXPECT_GT(largest, 1.0);
+}
+
 TEST(Env, SameSeedsSameTrajectoryBitwise) {
   const TerrainTile tile = make_tile(TerrainType::kDiscrete, 4);
   EnvConfig cfg;  // randomization and noise on

@@ -115,15 +115,20 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(message("policy: walker\n").find("policy"), std::string::npos);
   EXPECT_NE(message("ppo:\n  gamma: 1.5\n").find("ppo.gamma"), std::string::npos);
   EXPECT_NE(message("ppo:\n  schedule: cosine\n").find("fixed"), std::string::npos);
+  EXPECT_NE(message("network:\n  mean_head_init_scale: 2\n").find("network.mean_head_init_scale"),
+            std::string::npos);
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
 }
 
 TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
   const TrainConfig c = read_train_config(ConfigNode::load_file(
       std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs/unified.yaml"));
-  EXPECT_EQ(c.num_envs, 64);
+  EXPECT_EQ(c.num_envs, 128);
+  EXPECT_EQ(c.learn_threads, 2);
   EXPECT_EQ(c.ppo.schedule, LearningRateSchedule::kAdaptive);
-  EXPECT_FALSE(c.env.rewards.only_positive_total);  // the paper's plain sum (see the file)
+  EXPECT_TRUE(c.env.rewards.only_positive_total);  // legged_gym's clip (see the file)
+  EXPECT_FLOAT_EQ(c.network.init_log_std, -1.0f);
+  EXPECT_FLOAT_EQ(c.mean_head_init_scale, 0.01f);
   EXPECT_TRUE(c.env.sensors.self_occlusion);
   EXPECT_EQ(c.curriculum.max_initial_level, 0);
   EXPECT_TRUE(c.env.domain_randomization);  // the paper's recipe keeps every randomization on
