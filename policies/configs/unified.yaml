@@ -23,11 +23,12 @@ ppo:
   learning_rate: 3.0e-4   # starting value
   desired_kl: 0.01
 network:
-  # std 0.37 (rsl_rl's default is 1). With std 1 the 23 noisy joint targets throw the robot within
-  # 0.9 s and action_rate + action_smooth alone cost -4.4 per step, so with the clip below every
-  # step reads 0 and PPO has nothing to follow; at 0.37 they cost -0.6 and a standing robot
-  # still earns more than it pays for its first second (measured: mean step reward 0.04 clipped).
-  init_log_std: -1.0
+  # std 0.135 (rsl_rl's default is 1). The noise itself is what a standing robot pays for: at std
+  # 1 action_rate + action_smooth alone cost -4.4 per step and it falls within 0.9 s; at 0.37 the
+  # noise-driven terms still cost -1.9 against +0.6 of tracking, so under the clip below nearly
+  # every step read 0 (30 iterations, 95k steps: mean step reward 0.02, no learning). At 0.135
+  # the clipped step reward is 0.25-0.5 and episodes last 3-4 s, so a fall costs reward.
+  init_log_std: -2.0
   mean_head_init_scale: 0.01   # first actions: the standing pose plus noise (train_config.h)
 curriculum:
   max_initial_level: 0
