@@ -39,7 +39,11 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
+  r.read("total_scale", &p.total_scale);
   r.finish();
+  if (!(p.total_scale > 0 && std::isfinite(p.total_scale))) {
+    node.fail("expected rewards.total_scale to be a positive finite factor");
+  }
   for (double s : {p.sigma_v_mps, p.sigma_w_radps, p.sigma_g, p.sigma_h_m}) {
     if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
   }
@@ -116,6 +120,7 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   }
   // the weighted terms stay as they are (logs show them); only the sum the learner sees is clipped
   if (p.only_positive_total) out.total = std::max(0.0, out.total);
+  out.total *= p.total_scale;
   return out;
 }
 

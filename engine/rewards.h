@@ -56,6 +56,12 @@ struct RewardParams {
   // collects about -23 per step (mostly foot impact) against under +1 of tracking, so the first
   // PPO run learned that falling sooner pays (policies/checkpoints/README.md).
   bool only_positive_total = false;
+  // The total is multiplied by this (after the clip); the weighted terms are not. legged_gym,
+  // whose weights the paper's table follows, multiplies every weight by the policy step (0.02 s),
+  // so its returns are O(1) and PPO's value clip (0.2 per update) can follow them. Training sets
+  // 0.02 (policies/configs/unified.yaml); at 1 the returns of a standing robot were ~30 and the
+  // clipped critic trailed them by ~150 updates.
+  double total_scale = 1.0;
 };
 
 // Reads {weights: {lin_vel_xy: ..}, sigma_v_mps, ..., slope_aligned_velocity, foot_sole_scan}.

@@ -39,5 +39,9 @@ env:
     # is worth more than any step, and the first run (policies/checkpoints/README.md) learned to
     # fall fast. With it, a fall is never better than staying up.
     only_positive_total: true
+    # legged_gym multiplies every weight by the policy step, 0.02 s: returns O(1), which PPO's
+    # value clip (0.2 per update) can follow. At 1 the critic of the second run trailed returns of
+    # ~30 by ~150 updates (value loss ~10) and 84 iterations learned nothing (engine/rewards.h).
+    total_scale: 0.02
   sensors:
     self_occlusion: true   # the robot's own links block and drop rays (point and depth policies)

@@ -45,6 +45,17 @@ TEST(Rewards, OnlyPositiveTotalClipsTheSumNotTheTerms) {
   EXPECT_EQ(compute_rewards(p, standing()).total, compute_rewards(RewardParams{}, standing()).total);
 }
 
+TEST(Rewards, TotalScaleMultipliesTheTotalNotTheTerms) {
+  RewardParams p;
+  const auto plain = compute_rewards(p, standing());
+  ASSERT_GT(plain.total, 0.5);
+  p.total_scale = 0.02;
+  const auto scaled = compute_rewards(p, standing());
+  EXPECT_NEAR(scaled.total, 0.02 * plain.total, 1e-12);
+  for (int k = 0; k < kNumRewardTerms; ++k) EXPECT_EQ(scaled.weighted[k], plain.weighted[k]);
+  EXPECT_THROW(read_reward_params(ConfigNode::parse("total_scale: 0\n", "r.yaml")), ConfigError);
+}
+
 TEST(Rewards, TrackingKernelsByHand) {
   RewardInputs in = standing();
   in.command_velocity_W = Eigen::Vector3d(1.0, 0.0, 0.0);

@@ -127,6 +127,7 @@ TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
   EXPECT_EQ(c.learn_threads, 2);
   EXPECT_EQ(c.ppo.schedule, LearningRateSchedule::kAdaptive);
   EXPECT_TRUE(c.env.rewards.only_positive_total);  // legged_gym's clip (see the file)
+  EXPECT_DOUBLE_EQ(c.env.rewards.total_scale, 0.02);
   EXPECT_FLOAT_EQ(c.network.init_log_std, -2.0f);
   EXPECT_FLOAT_EQ(c.mean_head_init_scale, 0.01f);
   EXPECT_TRUE(c.env.sensors.self_occlusion);
