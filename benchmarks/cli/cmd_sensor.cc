@@ -18,11 +18,12 @@ struct SensorArgs {
   int level = 0;
   std::uint64_t seed = 0;
   int steps = 10;
+  bool self_occlusion = false;
   std::string out;
 };
 
 // Runs `steps` control steps of zero actions with every sensor on and no degradation, so the
-// output shows the sensor model itself.
+// output shows the sensor model itself (with the robot's self-occlusion when asked).
 std::unique_ptr<Env> standing_env(const SensorArgs& a, TerrainTile* tile) {
   const TerrainType type = parse_terrain_type(a.type);
   check_level(a.level);
@@ -33,6 +34,7 @@ std::unique_ptr<Env> standing_env(const SensorArgs& a, TerrainTile* tile) {
   cfg.domain_randomization = false;
   cfg.obs_noise.enabled = false;
   cfg.simulate_sensors = true;
+  cfg.sensors.self_occlusion = a.self_occlusion;
   DegradationConfig clean;
   clean.noise_sigma_m = clean.dropout = clean.outlier_fraction = 0.0f;
   clean.max_frame_lag = 0;
@@ -59,7 +61,8 @@ void dump(const SensorArgs& a) {
   AtomicFileWriter w(a.out);
   auto& o = w.stream();
   o << "ply\nformat ascii 1.0\ncomment unipoint sensor dump: " << a.sensor << " on " << a.type
-    << " level " << a.level << ", base frame at the frame's end\nelement vertex " << frame->size()
+    << " level " << a.level << (a.self_occlusion ? ", self-occlusion on" : "")
+    << ", base frame at the frame's end\nelement vertex " << frame->size()
     << "\nproperty float x\nproperty float y\nproperty float z\nproperty float time\n"
        "property uchar source\nend_header\n";
   for (const Point& p : *frame) {
@@ -94,6 +97,8 @@ void add_common(CLI::App* sub, SensorArgs& a) {
   sub->add_option("--level", a.level, "Level 0..9")->capture_default_str();
   sub->add_option("--seed", a.seed, "Tile and run seed")->capture_default_str();
   sub->add_option("--steps", a.steps, "Control steps standing before the capture")->capture_default_str();
+  sub->add_flag("--self-occlusion", a.self_occlusion,
+                "The robot's own links block rays (as in training: policies/configs/unified.yaml)");
   sub->add_option("--out", a.out, "Output file")->required();
 }
 

@@ -634,11 +634,11 @@
   <joint name="d435i_front_mount" type="fixed">
     <parent link="torso_link"/>
     <child link="d435i_front"/>
-    <origin xyz="0.125 0 0.3" rpy="0 0.872664626 0"/>
+    <origin xyz="0.125 0 0.3" rpy="0 1.04719755 0"/>
   </joint>
   <joint name="d435i_rear_mount" type="fixed">
     <parent link="torso_link"/>
     <child link="d435i_rear"/>
-    <origin xyz="-0.125 0 0.3" rpy="0 0.872664626 3.14159265"/>
+    <origin xyz="-0.125 0 0.3" rpy="0 1.04719755 3.14159265"/>
   </joint>
 </robot>

@@ -289,12 +289,16 @@ void build_robot() {
 
   // sensor frames (x forward, z up in each sensor's own body convention):
   // JT128 on the head top, its dome axis pitched 85 deg forward so that the hemisphere
-  // (-4.4 to 88.8 deg elevation) reaches the ground from just ahead of the toes;
-  // D435i front and rear on the torso, optical axis (x) pitched 50 deg down.
+  // (-4.4 to 88.8 deg elevation) reaches the ground from just ahead of the toes (the robot's
+  // own torso hides the first ~0.5 m of it from the head);
+  // D435i front and rear on the torso, optical axis (x) pitched 60 deg down: the 58 deg vertical
+  // field then spans 31-89 deg below the horizon, the ground from the toes (0.1 m ahead of the
+  // base) to ~2 m, which is the near field the torso hides from the LiDAR. At 50 deg the
+  // cameras saw the ground only from 0.3 m and nothing saw the next footholds.
   const double deg = kPi / 180;
   fixed_frame("jt128", "head_link", {0.01, 0, 0.255}, {0, 85 * deg, 0});
-  fixed_frame("d435i_front", "torso_link", {0.125, 0, 0.30}, {0, 50 * deg, 0});
-  fixed_frame("d435i_rear", "torso_link", {-0.125, 0, 0.30}, {0, 50 * deg, kPi});
+  fixed_frame("d435i_front", "torso_link", {0.125, 0, 0.30}, {0, 60 * deg, 0});
+  fixed_frame("d435i_rear", "torso_link", {-0.125, 0, 0.30}, {0, 60 * deg, kPi});
 }
 
 void write_all(const std::filesystem::path& dir) {

@@ -166,49 +166,64 @@ TEST(SensorRig, ThinBarrierVisibleInTokensNotInTheHeightMap) {
   EXPECT_LE(raised_cells, 11);  // at most one row of the 17 x 11 map
 }
 
-// The head LiDAR (pitched 85 deg forward) covers the ground right in front of the feet, where
-// the next footholds are: count its returns in the 0.3 x 0.3 m patch ahead of each toe.
-// Returns the counts per foot; with self-occlusion the torso and legs hide part of that ground.
-std::vector<int> returns_ahead_of_the_toes(bool self_occlusion) {
+// The ground right in front of the feet is where the next footholds are: count the returns of
+// `sources` in the patch `length_m` long and 0.3 m wide ahead of each toe. Returns the counts
+// per foot.
+std::vector<int> returns_ahead_of_the_toes(bool self_occlusion, std::vector<PointSource> sources,
+                                           double length_m = 0.3) {
   EnvConfig cfg;
   cfg.sensors.self_occlusion = self_occlusion;
   cfg.domain_randomization = false;
   cfg.obs_noise.enabled = false;
   cfg.simulate_sensors = true;
-  cfg.sensors.cameras = false;
   const TerrainTile tile = tile_of(TerrainType::kStairs, 0);
   Env env(robot(), cfg, 1, 0);
   env.reset(tile, 0, Eigen::Vector3d::Zero());
   for (int i = 0; i < 3; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));  // one full sweep
-  const std::vector<Point>* frame = env.sensors()->latest_frame_B(PointSource::kLidar);
-  if (frame == nullptr) throw std::runtime_error("no LiDAR frame");
+  std::vector<Point> frame;
+  for (PointSource s : sources) {
+    const std::vector<Point>* f = env.sensors()->latest_frame_B(s);
+    if (f == nullptr) throw std::runtime_error("no frame of a requested sensor");
+    frame.insert(frame.end(), f->begin(), f->end());
+  }
   std::vector<int> counts;
   const Eigen::Isometry3d X_BW = env.state().X_WB.inverse();
   for (const FootState& foot : env.state().feet) {
     const Eigen::Vector3d sole_B = X_BW * foot.X_WF.translation();
     const double toe_x = sole_B.x() + 0.135;  // soles are 0.27 m long (robots/README.md)
     int hits = 0;
-    for (const Point& p : *frame) {
-      if (p.p.x() > toe_x && p.p.x() < toe_x + 0.3 && std::abs(p.p.y() - sole_B.y()) < 0.15 &&
+    for (const Point& p : frame) {
+      if (p.p.x() > toe_x && p.p.x() < toe_x + length_m && std::abs(p.p.y() - sole_B.y()) < 0.15 &&
           std::abs(p.p.z() - sole_B.z()) < 0.03) {
         ++hits;
       }
     }
-    std::cout << "LiDAR returns in the 0.3 x 0.3 m ahead of the foot at y = " << sole_B.y()
+    std::cout << sources.size() << " sensor(s): returns in the " << length_m
+              << " x 0.3 m ahead of the foot at y = " << sole_B.y()
               << (self_occlusion ? " (self-occlusion on): " : ": ") << hits << "\n";
     counts.push_back(hits);
   }
   return counts;
 }
 
+// The head LiDAR's dome (pitched 85 deg forward) reaches the ground just ahead of the toes; with
+// the robot's own links in the way, the torso hides that ground from the head (0 returns here).
 TEST(SensorRig, LidarCoversTheGroundJustAheadOfTheFeet) {
-  const auto clear = returns_ahead_of_the_toes(false);
+  const auto clear = returns_ahead_of_the_toes(false, {PointSource::kLidar});
   for (int hits : clear) EXPECT_GE(hits, 5);
-  // with self-occlusion the torso lies between the head and that ground (0 returns at this
-  // commit: the front camera, not the LiDAR, sees the next footholds then)
-  const auto occluded = returns_ahead_of_the_toes(true);
+  const auto occluded = returns_ahead_of_the_toes(true, {PointSource::kLidar});
   ASSERT_EQ(occluded.size(), clear.size());
   for (std::size_t f = 0; f < clear.size(); ++f) EXPECT_LT(occluded[f], clear[f]);
+}
+
+// What the policy gets: with self-occlusion on (training), the front D435i (pitched 60 deg down)
+// covers the strip ahead of the toes that the torso hides from the LiDAR: 0.15 m from the toe,
+// the next foothold. At a 50 deg pitch the camera's field began 0.3 m ahead of the base and this
+// count was 0 per foot (60 over the 0.3 m patch); at 60 deg it is ~90 (robots/README.md).
+TEST(SensorRig, FusedSensorsCoverTheGroundJustAheadOfTheFeet) {
+  const auto fused =
+      returns_ahead_of_the_toes(true, {PointSource::kLidar, PointSource::kCameraFront}, 0.15);
+  for (int hits : fused) EXPECT_GE(hits, 20);
 }
 
 TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }

@@ -122,13 +122,13 @@ TEST(Dr02Model, SensorFramesSitOnHeadAndTorso) {
   const Eigen::Vector3d dome = X_lidar.linear().col(2);
   EXPECT_NEAR(std::asin(dome.z()), 5.0 * M_PI / 180, 1e-6);
   EXPECT_GT(dome.x(), 0.99);
-  // cameras look 50 degrees down, one forward and one backward
+  // cameras look 60 degrees down, one forward and one backward
   const Eigen::Vector3d front = m.link_pose(X, a.sensor_frame_links[1]).linear().col(0);
   const Eigen::Vector3d rear = m.link_pose(X, a.sensor_frame_links[2]).linear().col(0);
-  EXPECT_NEAR(std::asin(-front.z()), 50.0 * M_PI / 180, 1e-6);
-  EXPECT_NEAR(std::asin(-rear.z()), 50.0 * M_PI / 180, 1e-6);
-  EXPECT_GT(front.x(), 0.6);
-  EXPECT_LT(rear.x(), -0.6);
+  EXPECT_NEAR(std::asin(-front.z()), 60.0 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(std::asin(-rear.z()), 60.0 * M_PI / 180, 1e-6);
+  EXPECT_GT(front.x(), 0.45);
+  EXPECT_LT(rear.x(), -0.45);
   // the torso box contains the torso frame's sensors' base, not the feet
   EXPECT_LT(a.config.torso_box_min_B.z(), 0.0);
   EXPECT_GT(a.config.torso_box_max_B.z(), 0.6);
