@@ -38,6 +38,8 @@ packages=(
   libmujoco-dev
 )
 if [ "$with_peers" -eq 1 ]; then
+  # PCL for perf_point_pipeline's VoxelGrid comparison; on Debian 12 it pulls ~255 packages
+  # (~970 MB: VTK, Qt 5, a JDK, HDF5, GDAL, Boost); the rest of the build needs none of them
   packages+=(libpcl-dev)
 fi
 

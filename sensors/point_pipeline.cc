@@ -1,5 +1,7 @@
 #include "sensors/point_pipeline.h"
 
+#include "sensors/point_simd.h"
+
 namespace unipoint {
 
 PointPipelineConfig read_point_pipeline_config(const ConfigNode& node) {
@@ -44,14 +46,47 @@ std::size_t PointPipeline::push_frame(const PointCloud& cloud_B, RandomEngine& r
 std::size_t PointPipeline::push_frames(std::span<const SensorFrameView> frames, const BoxB& torso_B,
                                        RandomEngine& rng) {
   grid_.clear();
+  const VoxelGrid::Adder grid = grid_.adder();
+#if UNIPOINT_VOXEL_SSE2
+  // torso-box points go to the grid's sink: no branch per point
+  const simd::Box torso(torso_B);
+  const simd::BoxLanes torso4(torso_B);
+  const __m128 all = _mm_castsi128_ps(_mm_set1_epi32(-1)), ones = _mm_set1_ps(1.0f);
+  for (const SensorFrameView& f : frames) {
+    const simd::Pose pose(f.T_BS);
+    const simd::PoseLanes pose4(f.T_BS);
+    const Point* pts = f.points_S.data();
+    const std::size_t n = f.points_S.size();
+    std::size_t i = 0;
+    if (grid.wide()) {
+      // four points at a time: x, y, z as lanes for the pose, the torso and crop tests and the
+      // cell index, then back to (x, y, z, 1) vectors for the cell sums
+      for (; i + 4 <= n; i += 4) {
+        __m128 x = _mm_loadu_ps(pts[i].p.data()), y = _mm_loadu_ps(pts[i + 1].p.data());
+        __m128 z = _mm_loadu_ps(pts[i + 2].p.data()), w = _mm_loadu_ps(pts[i + 3].p.data());
+        _MM_TRANSPOSE4_PS(x, y, z, w);
+        const __m128 x_B = pose4.row(0, x, y, z), y_B = pose4.row(1, x, y, z), z_B = pose4.row(2, x, y, z);
+        const __m128 keep = _mm_andnot_ps(torso4.contains(x_B, y_B, z_B), all);
+        __m128 p[4] = {x_B, y_B, z_B, ones};
+        _MM_TRANSPOSE4_PS(p[0], p[1], p[2], p[3]);
+        grid.add4(x_B, y_B, z_B, keep, p);
+      }
+    }
+    for (; i < n; ++i) {
+      const __m128 p_B = pose.apply(pts[i]);
+      grid.add_xyz1(p_B, !torso.contains(p_B));
+    }
+  }
+#else
   for (const SensorFrameView& f : frames) {
     const Eigen::Matrix3f R_BS = f.T_BS.linear();
     const Eigen::Vector3f t_BS = f.T_BS.translation();
     for (const Point& pt : f.points_S) {
       const Eigen::Vector3f p_B = R_BS * pt.p + t_BS;
-      if (!torso_B.contains(p_B)) grid_.add(p_B);
+      if (!torso_B.contains(p_B)) grid.add(p_B);
     }
   }
+#endif
   return end_frame(rng);
 }
 

@@ -15,6 +15,27 @@ set(perf_libs_env unipoint_benchmarks)
 set(perf_libs_sensor unipoint_engine unipoint::embree)
 set(perf_libs_render unipoint_render)
 
+# the peer point library (Debian libpcl-dev, scripts/install-deps.sh --with-peers; CI does not
+# install it): when found, perf_point_pipeline sets pcl::CropBox + pcl::VoxelGrid beside our
+# pipeline on the same cloud and checks that their voxel centroids agree. Without PCL the suite
+# builds exactly as before. PCL's headers are SYSTEM includes (its imported targets) and are
+# included by benchmarks/perf/point_pipeline_perf.cc alone.
+option(UNIPOINT_WITH_PCL "Compare the point pipeline against PCL when PCL is found" ON)
+if(UNIPOINT_WITH_PCL)
+  find_package(PCL 1.10 QUIET COMPONENTS common filters)
+endif()
+if(PCL_FOUND)
+  add_library(unipoint_pcl INTERFACE)
+  target_include_directories(unipoint_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  target_link_libraries(unipoint_pcl INTERFACE ${PCL_LIBRARIES})
+  target_compile_definitions(unipoint_pcl INTERFACE ${PCL_DEFINITIONS} UNIPOINT_HAVE_PCL=1)
+  list(APPEND perf_libs_point_pipeline unipoint_pcl)
+  message(STATUS "PCL ${PCL_VERSION}: perf_point_pipeline compares against pcl::VoxelGrid")
+else()
+  message(STATUS "PCL not found: perf_point_pipeline without the PCL comparison "
+                 "(scripts/install-deps.sh --with-peers)")
+endif()
+
 file(GLOB perf_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_perf.cc)
 foreach(source ${perf_sources})
   get_filename_component(stem ${source} NAME_WE)
@@ -32,3 +53,9 @@ foreach(source ${perf_sources})
   target_compile_definitions(perf_${area} PRIVATE UNIPOINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(perf_${area} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/perf)
 endforeach()
+
+# the PCL cross-check as a test where PCL is installed (never in CI, which does not install it)
+if(PCL_FOUND AND UNIPOINT_BUILD_TESTS)
+  add_test(NAME perf.point_pipeline_pcl_cross_check COMMAND perf_point_pipeline --pcl_check_only)
+  set_tests_properties(perf.point_pipeline_pcl_cross_check PROPERTIES TIMEOUT 120)
+endif()
