@@ -1,5 +1,6 @@
-// PPO in libtorch (policies/ppo_trainer.h): rollouts on a VecEnv, GAE, clipped surrogate and
-// value losses, Adam, gradients averaged over MPI ranks, checkpoints that resume exactly.
+// PPO in libtorch (policies/ppo_trainer.h): rollouts on a RolloutEnv (the humanoid's VecEnv, or a
+// test's control task), GAE, the losses of policies/ppo_loss.h, Adam, gradients averaged over MPI
+// ranks, checkpoints that resume exactly.
 //
 // Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
 // default 1) alternate: rollout, then update. With one BLAS thread the weights are the same for
@@ -21,15 +22,17 @@
 #include "core/version.h"
 #include "engine/vec_env.h"
 #include "policies/gae.h"
+#include "policies/humanoid_rollout_env.h"
 #include "policies/learning_curve.h"
 #include "policies/network_policy.h"
 #include "policies/networks.h"
+#include "policies/ppo_loss.h"
+#include "policies/ppo_loss_torch.h"
 #include "policies/ppo_trainer.h"
+#include "policies/rollout_env.h"
 #include "policies/running_stats.h"
 #include "policies/torch_runtime.h"
 #include "policies/training_log.h"
-#include "robots/robot.h"
-#include "terrains/terrain_grid.h"
 
 namespace unipoint {
 namespace {
@@ -43,7 +46,6 @@ constexpr const char* kStateFile = "trainer_state.pt";
 constexpr const char* kPolicyFile = "policy.ckpt";
 constexpr const char* kLogFile = "log.csv";
 constexpr int kProprioInput = kProprioHistory * kProprioDim + kCommandDim;
-const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);
 
 // The fields stored per rollout step: the actor's and the critic's inputs.
 ObsFieldMask stored_fields(NetworkKind kind) {
@@ -153,24 +155,20 @@ struct UpdateStats {
 
 class Trainer {
  public:
-  Trainer(const TrainConfig& config, const TrainOptions& options)
+  Trainer(const TrainConfig& config, const TrainOptions& options, const RolloutEnvFactory& make_envs)
       : config_(config), options_(options), rank_(mpi::rank()), ranks_(mpi::size()) {
     set_torch_threads(1, config_.learn_threads);
-    const EnvConfig& env = config_.env;
-    const std::filesystem::path robot_yaml = env.robot_yaml.empty() ? default_robot_yaml() : env.robot_yaml;
-    robot_ = std::make_shared<const RobotAsset>(load_robot(robot_yaml));
-    TerrainGridOptions go;
-    go.seed = config_.seed;
-    grid_ = std::make_shared<const TerrainGrid>(go);
     VecEnvConfig vc;
     vc.num_envs = config_.num_envs;
     vc.threads = config_.threads;
     vc.run_seed = rank_seed(config_.seed, rank_);
-    vc.env = env;
+    vc.env = config_.env;
     vc.curriculum = config_.curriculum;
     fields_ = stored_fields(config_.policy);
     vc.fields = fields_;
-    venv_ = std::make_unique<VecEnv>(robot_, grid_, vc);
+    venv_ = make_envs(config_, vc);
+    if (!venv_ || venv_->num_envs() != config_.num_envs)
+      throw std::logic_error("Trainer: the environment factory must build num_envs environments");
     policy_ = std::make_unique<NetworkPolicy>(config_.network, config_.seed);
     net_ = &policy_->module();
     net_->scale_mean_head(config_.mean_head_init_scale);  // a resume then loads the trained weights
@@ -290,7 +288,7 @@ class Trainer {
       actions_flat = to_vector(a);
       policy_s += seconds_since(p0);
       // the command of the episode each env is in (a done env is reset inside step())
-      for (int e = 0; e < N; ++e) forward_command[static_cast<std::size_t>(e)] = venv_->env(e).command().x() > 0;
+      for (int e = 0; e < N; ++e) forward_command[static_cast<std::size_t>(e)] = venv_->forward_command(e);
       const VecStepResult& r = venv_->step(actions_flat);
       const std::vector<float> v_now = to_vector(v);
       for (int e = 0; e < N; ++e) {
@@ -306,7 +304,7 @@ class Trainer {
           const EpisodeStats& es = venv_->last_episode(e);
           episodes += 1;
           episode_return += es.reward_total;
-          episode_length += es.steps * config_.env.control_dt_s();
+          episode_length += es.steps * venv_->control_dt_s();
           // success counts only under a forward command: the tracks are laid out along +x
           forward_episodes += forward_command[static_cast<std::size_t>(e)];
           successes += es.crossed_goal && forward_command[static_cast<std::size_t>(e)] ? 1 : 0;
@@ -459,61 +457,41 @@ class Trainer {
         for (const auto& [f, t] : ro.obs) field_of(o, f) = t.index_select(0, idx);
         const nets::ActorOutput out = net_->actor(o);
         const torch::Tensor value = net_->critic(o).squeeze(1);
-        const torch::Tensor a = ro.actions.index_select(0, idx);
-        const torch::Tensor old_lp = ro.log_prob.index_select(0, idx);
-        const torch::Tensor old_v = ro.values.index_select(0, idx);
-        const torch::Tensor old_mean = ro.mean.index_select(0, idx);
-        const torch::Tensor old_log_std = ro.log_std.index_select(0, idx);
-        const torch::Tensor A = advantages.index_select(0, idx);
-        const torch::Tensor R = returns.index_select(0, idx);
-        const torch::Tensor z = (a - out.mean) * (-out.log_std).exp();
-        const torch::Tensor lp = (-0.5 * z * z - out.log_std - kHalfLog2Pi).sum(1);
-        const torch::Tensor entropy = (out.log_std + 0.5 + kHalfLog2Pi).sum(1).mean();
-        double kl = 0;
-        {
-          torch::NoGradGuard no_grad;
-          const torch::Tensor var = (2 * out.log_std).exp();
-          kl = (out.log_std - old_log_std +
-                ((2 * old_log_std).exp() + (old_mean - out.mean).pow(2)) / (2 * var) - 0.5)
-                   .sum(1).mean().item<double>();
-        }
+        PpoMinibatch batch;
+        batch.actions = ro.actions.index_select(0, idx);
+        batch.mean = out.mean;
+        batch.log_std = out.log_std;
+        batch.old_mean = ro.mean.index_select(0, idx);
+        batch.old_log_std = ro.log_std.index_select(0, idx);
+        batch.old_log_prob = ro.log_prob.index_select(0, idx);
+        batch.value = value;
+        batch.old_value = ro.values.index_select(0, idx);
+        batch.returns = returns.index_select(0, idx);
+        batch.advantages = advantages.index_select(0, idx);
+        const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
         if (ppo.schedule == LearningRateSchedule::kAdaptive) {
-          std::vector<double> k{kl};
+          std::vector<double> k{terms.approx_kl};
           sum_over_ranks(&k);
-          const double global_kl = k[0] / ranks_;
-          if (global_kl > 2.0 * ppo.desired_kl) learning_rate_ = std::max(ppo.min_learning_rate, learning_rate_ / 1.5);
-          else if (global_kl < 0.5 * ppo.desired_kl && global_kl > 0)
-            learning_rate_ = std::min(ppo.max_learning_rate, learning_rate_ * 1.5);
+          learning_rate_ = adapt_learning_rate(learning_rate_, k[0] / ranks_, ppo);
           for (auto& group : optimizer_->param_groups())
             static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
         }
-        const torch::Tensor ratio = (lp - old_lp).exp();
-        const torch::Tensor surrogate =
-            -torch::min(ratio * A, ratio.clamp(1 - ppo.clip_range, 1 + ppo.clip_range) * A).mean();
-        torch::Tensor value_loss;
-        if (ppo.clip_value_loss) {
-          const torch::Tensor clipped = old_v + (value - old_v).clamp(-ppo.clip_range, ppo.clip_range);
-          value_loss = torch::max((value - R).pow(2), (clipped - R).pow(2)).mean();
-        } else {
-          value_loss = (value - R).pow(2).mean();
-        }
-        const torch::Tensor loss = surrogate + ppo.value_loss_coef * value_loss - ppo.entropy_coef * entropy;
-        const double loss_value = loss.item<double>();
+        const double loss_value = terms.total.item<double>();
         if (!std::isfinite(loss_value))
           throw TrainingDiverged("iteration " + std::to_string(iteration_) + ", epoch " +
                                  std::to_string(epoch) + ": the loss is " + std::to_string(loss_value) +
-                                 " (surrogate " + std::to_string(surrogate.item<double>()) +
-                                 ", value " + std::to_string(value_loss.item<double>()) + ")");
+                                 " (surrogate " + std::to_string(terms.surrogate.item<double>()) +
+                                 ", value " + std::to_string(terms.value.item<double>()) + ")");
         optimizer_->zero_grad();
-        loss.backward();
+        terms.total.backward();
         allreduce_gradients();
         torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
         optimizer_->step();
-        s.surrogate += surrogate.item<double>();
-        s.value += value_loss.item<double>();
-        s.entropy += entropy.item<double>();
-        s.kl += kl;
-        s.clip_fraction += ((ratio - 1.0).abs() > ppo.clip_range).to(torch::kFloat32).mean().item<double>();
+        s.surrogate += terms.surrogate.item<double>();
+        s.value += terms.value.item<double>();
+        s.entropy += terms.entropy.item<double>();
+        s.kl += terms.approx_kl;
+        s.clip_fraction += clip_fraction(terms.ratio, ppo);
         ++updates;
       }
     }
@@ -681,11 +659,9 @@ class Trainer {
   TrainConfig config_;
   TrainOptions options_;
   int rank_, ranks_;
-  std::shared_ptr<const RobotAsset> robot_;
-  std::shared_ptr<const TerrainGrid> grid_;
   ObsFieldMask fields_ = 0;
   int num_tokens_ = kNumTokens;
-  std::unique_ptr<VecEnv> venv_;
+  std::unique_ptr<RolloutEnv> venv_;
   std::unique_ptr<NetworkPolicy> policy_;
   nets::ActorCriticImpl* net_ = nullptr;
   std::unique_ptr<torch::optim::Adam> optimizer_;
@@ -699,9 +675,17 @@ class Trainer {
 
 }  // namespace
 
-TrainSummary run_training(const TrainConfig& config, const TrainOptions& options) {
-  Trainer trainer(config, options);
+TrainSummary run_training(const TrainConfig& config, const TrainOptions& options,
+                          const RolloutEnvFactory& make_envs) {
+  Trainer trainer(config, options, make_envs);
   return trainer.run();
+}
+
+TrainSummary run_training(const TrainConfig& config, const TrainOptions& options) {
+  return run_training(config, options, [](const TrainConfig& c, const VecEnvConfig& rank_config) {
+    // the grid from the run seed: every rank walks the same tiles with its own environment seed
+    return std::make_unique<HumanoidRolloutEnv>(rank_config, c.seed);
+  });
 }
 
 }  // namespace unipoint

@@ -22,6 +22,8 @@
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -52,7 +54,17 @@ class TrainingDiverged : public std::runtime_error {
 
 // Trains until config.iterations iterations are done in total (continuing the run in out_dir
 // with options.resume), checkpointing every config.checkpoint_every iterations and when
-// *stop_requested becomes true.
+// *stop_requested becomes true. The environments are the humanoid's (policies/humanoid_rollout_env.h).
 TrainSummary run_training(const TrainConfig& config, const TrainOptions& options);
+
+class RolloutEnv;     // policies/rollout_env.h
+struct VecEnvConfig;  // engine/vec_env.h
+// Builds this rank's environments: `rank_config` holds the rank's environment count, simulation
+// threads, environment seed (the run seed on rank 0) and the observation fields the network reads.
+using RolloutEnvFactory =
+    std::function<std::unique_ptr<RolloutEnv>(const TrainConfig& config, const VecEnvConfig& rank_config)>;
+// The same training on the environments `make_envs` builds (tests train a small control task).
+TrainSummary run_training(const TrainConfig& config, const TrainOptions& options,
+                          const RolloutEnvFactory& make_envs);
 
 }  // namespace unipoint

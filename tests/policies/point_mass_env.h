@@ -1,0 +1,157 @@
+#pragma once
+// A 1-D point mass that has to reach a target, as a RolloutEnv (policies/rollout_env.h): a control
+// task small enough that the real PPO trainer must learn it in seconds, so a broken update shows
+// as a task not learned. Test-only, torch-free.
+//
+// State: position x and velocity v (m, m/s) of a 1 kg mass, target g (m); x and g start uniform
+// in [-1, 1] m, v at 0. The first action component, clipped to [-1, 1], is the force in units of
+// max_force_n; a linear drag (drag_per_s) keeps speeds bounded. The reward of a step is
+// -|x - g| dt (m s), so an episode's return is minus the integral of the distance to the target;
+// an episode ends by time-out only. The observation is (x, v, g) in the first three entries of
+// each environment's proprio history, every other entry 0.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/random_stream.h"
+#include "policies/rollout_env.h"
+
+namespace unipoint {
+
+struct PointMassConfig {
+  int num_envs = 32;
+  std::uint64_t seed = 1;
+  ObsFieldMask fields = 0;        // what write_observations allocates (the trainer's fields)
+  // 0.1 s steps: with 0.05 s (40 steps, 16 environments) 30 PPO iterations left the mean action
+  // 0.25 m from the target on average, against 0.02 m with these settings and 32 environments
+  double dt_s = 0.1;
+  int episode_steps = 20;         // 2 s
+  double max_force_n = 4.0;       // on 1 kg
+  double drag_per_s = 2.0;        // dv/dt = F - drag v
+  double start_range_m = 1.0;     // x and g uniform in [-range, range]
+  double reached_m = 0.1;         // an episode ending this close counts as crossed_goal
+};
+
+class PointMassEnv final : public RolloutEnv {
+ public:
+  explicit PointMassEnv(const PointMassConfig& c)
+      : c_(c), curriculum_(make_curriculum(c)) {
+    if (c.num_envs < 1) throw std::invalid_argument("PointMassEnv: num_envs must be >= 1");
+    const auto n = static_cast<std::size_t>(c.num_envs);
+    x_.assign(n, 0.0);
+    v_.assign(n, 0.0);
+    goal_.assign(n, 0.0);
+    steps_.assign(n, 0);
+    return_.assign(n, 0.0);
+    episode_.assign(n, 0);
+    last_.assign(n, EpisodeStats{});
+    last_distance_m_.assign(n, 0.0);
+    result_.reward.assign(n, 0.0f);
+    result_.done.assign(n, 0);
+    result_.timeout.assign(n, 0);
+    result_.termination.assign(n, Termination::kNone);
+    result_.reward_terms.assign(n, {});
+  }
+
+  int num_envs() const override { return c_.num_envs; }
+  double control_dt_s() const override { return c_.dt_s; }
+  void reset_all() override { restart_all(); }
+
+  const VecStepResult& step(const std::vector<float>& actions) override {
+    const auto n = static_cast<std::size_t>(c_.num_envs);
+    if (actions.size() != n * kNumActions)
+      throw std::invalid_argument("PointMassEnv::step: expected " + std::to_string(n * kNumActions) +
+                                  " actions, got " + std::to_string(actions.size()));
+    for (std::size_t i = 0; i < n; ++i) {
+      const double force_n = std::clamp(static_cast<double>(actions[i * kNumActions]), -1.0, 1.0) *
+                             c_.max_force_n;
+      // semi-implicit Euler
+      v_[i] += (force_n - c_.drag_per_s * v_[i]) * c_.dt_s;
+      x_[i] += v_[i] * c_.dt_s;
+      const double reward = -std::abs(x_[i] - goal_[i]) * c_.dt_s;
+      return_[i] += reward;
+      ++steps_[i];
+      result_.reward[i] = static_cast<float>(reward);
+      const bool timeout = steps_[i] >= c_.episode_steps;
+      result_.done[i] = timeout;
+      result_.timeout[i] = timeout;
+      result_.termination[i] = timeout ? Termination::kTimeout : Termination::kNone;
+      if (timeout) {
+        last_[i] = EpisodeStats{};
+        last_[i].steps = steps_[i];
+        last_[i].reward_total = return_[i];
+        last_distance_m_[i] = std::abs(x_[i] - goal_[i]);
+        last_[i].crossed_goal = last_distance_m_[i] < c_.reached_m;
+        start_episode(i);
+      }
+    }
+    return result_;
+  }
+
+  void write_observations(Observation* obs) override {
+    obs->allocate(c_.num_envs, c_.fields);
+    const std::size_t row = static_cast<std::size_t>(kProprioHistory) * kProprioDim;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+      float* p = obs->proprio_history.data.data() + i * row;
+      p[0] = static_cast<float>(x_[i]);
+      p[1] = static_cast<float>(v_[i]);
+      p[2] = static_cast<float>(goal_[i]);
+    }
+  }
+
+  void restart_all() override {
+    for (std::size_t i = 0; i < x_.size(); ++i) start_episode(i);
+  }
+  VecEnv::ResumeState resume_state() const override {
+    VecEnv::ResumeState s;
+    s.next_episode = episode_;
+    s.level.assign(episode_.size(), 0);
+    return s;
+  }
+  void restore_and_restart(const VecEnv::ResumeState& state) override {
+    if (state.next_episode.size() != episode_.size())
+      throw std::invalid_argument("PointMassEnv::restore_and_restart: wrong environment count");
+    episode_ = state.next_episode;
+    restart_all();
+  }
+
+  bool forward_command(int) const override { return true; }  // every episode has a goal
+  const EpisodeStats& last_episode(int i) const override {
+    return last_.at(static_cast<std::size_t>(i));
+  }
+  const TerrainCurriculum& curriculum() const override { return curriculum_; }
+  // |x - g| at the end of environment i's most recently finished episode.
+  double last_final_distance_m(int i) const { return last_distance_m_.at(static_cast<std::size_t>(i)); }
+
+ private:
+  static TerrainCurriculum make_curriculum(const PointMassConfig& c) {
+    RandomEngine rng = make_stream(c.seed, 0, 0, StreamPurpose::kTerrain);
+    return TerrainCurriculum(c.num_envs, CurriculumConfig{}, rng);  // all at level 0, never moved
+  }
+
+  // Episode k of environment i draws from the stream (seed, i, k), as VecEnv's do.
+  void start_episode(std::size_t i) {
+    RandomEngine rng = make_stream(c_.seed, i, episode_[i], StreamPurpose::kReset);
+    x_[i] = uniform(rng, -c_.start_range_m, c_.start_range_m);
+    goal_[i] = uniform(rng, -c_.start_range_m, c_.start_range_m);
+    v_[i] = 0.0;
+    steps_[i] = 0;
+    return_[i] = 0.0;
+    ++episode_[i];
+  }
+
+  PointMassConfig c_;
+  std::vector<double> x_, v_, goal_, return_;
+  std::vector<int> steps_;
+  std::vector<std::uint64_t> episode_;
+  std::vector<EpisodeStats> last_;
+  std::vector<double> last_distance_m_;
+  TerrainCurriculum curriculum_;
+  VecStepResult result_;
+};
+
+}  // namespace unipoint

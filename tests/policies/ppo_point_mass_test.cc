@@ -1,0 +1,120 @@
+// The real PPO trainer (policies/ppo_trainer.h: the rollout, GAE and update of `unipoint train`)
+// learns a small control task: a 1-D point mass driven to a target (tests/policies/point_mass_env.h).
+// A broken update leaves this task unlearned, which the humanoid's tiny runs in ppo_trainer_test.cc
+// (they compare runs with each other) cannot show: with the surrogate's sign flipped in
+// policies/ppo_loss.cc the mean action ended 3.3 m from the target (checked once, by hand).
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "policies/network_policy.h"
+#include "policies/ppo_trainer.h"
+#include "policies/training_log.h"
+#include "tests/policies/point_mass_env.h"
+
+namespace unipoint {
+namespace {
+
+struct Evaluation {
+  double mean_return = 0;  // m s: minus the time integral of the distance to the target
+  double mean_final_distance_m = 0;
+};
+
+// One episode of 64 fresh environments (starts the training never saw) under `policy`'s mean
+// action, or under zero force when `policy` is null.
+Evaluation evaluate(Policy* policy) {
+  PointMassConfig pc;
+  pc.num_envs = 64;
+  pc.seed = 1000;
+  pc.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+              field_bit(ObsField::kPrivileged);
+  PointMassEnv env(pc);
+  env.reset_all();
+  Observation obs;
+  ActionBatch a;
+  const std::vector<float> zero(static_cast<std::size_t>(pc.num_envs) * kNumActions, 0.0f);
+  for (int t = 0; t < pc.episode_steps; ++t) {
+    env.write_observations(&obs);
+    if (policy) {
+      EXPECT_TRUE(policy->act_mean(obs, &a).ok());
+    }
+    env.step(policy ? a.actions.data : zero);
+  }
+  Evaluation e;
+  for (int i = 0; i < pc.num_envs; ++i) {
+    e.mean_return += env.last_episode(i).reward_total / pc.num_envs;
+    e.mean_final_distance_m += env.last_final_distance_m(i) / pc.num_envs;
+  }
+  return e;
+}
+
+// Measured (release build, seed 3):
+//   training rollouts: mean return -1.26 in iteration 0 (untrained), -0.44 over iterations 27-29
+//     (seeds 4, 5, 6: -1.42, -1.00, -1.21 -> -0.37, -0.49, -0.37);
+//     reached within 0.1 m at the episode's end: 6% -> 79%
+//   mean action on 64 fresh starts: return -0.33 and final distance 0.023 m, against -1.29 and
+//     0.64 m for zero force (what the untrained network's ~0 mean amounts to)
+//   32 s CPU on one core (30 iterations of 32 envs x 20 steps, 5 epochs x 4 minibatches)
+TEST(PpoTrainer, LearnsToDriveAPointMassToItsTarget) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_ppo_point_mass";
+  std::filesystem::remove_all(dir);
+  TrainConfig c = default_train_config(NetworkKind::kBlind);  // the paper's PPO, fixed rate 3e-4
+  c.seed = 3;
+  c.num_envs = 32;
+  c.threads = 1;
+  c.iterations = 30;
+  c.checkpoint_every = c.iterations;
+  // one rollout is exactly one episode of every environment, so iteration 0's returns are those
+  // of the untrained policy
+  c.ppo.steps_per_env = PointMassConfig{}.episode_steps;
+  c.network.init_log_std = -0.5f;  // force noise of 0.6 x max_force_n around the mean
+  TrainOptions o;
+  o.out_dir = dir;
+  o.progress = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();
+  const TrainSummary s = run_training(c, o, [](const TrainConfig&, const VecEnvConfig& rank) {
+    PointMassConfig p;
+    p.num_envs = rank.num_envs;
+    p.seed = rank.run_seed;
+    p.fields = rank.fields;
+    return std::make_unique<PointMassEnv>(p);
+  });
+  const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(s.iterations_done, c.iterations);
+  EXPECT_EQ(s.env_steps, static_cast<std::int64_t>(c.iterations) * c.num_envs * c.ppo.steps_per_env);
+
+  const LogTable log = read_training_log(dir / "log.csv");
+  ASSERT_EQ(log.rows.size(), static_cast<std::size_t>(c.iterations));
+  const std::size_t ret = log.column("mean_episode_return"), reached = log.column("success_rate");
+  const double untrained = log.rows.front()[ret];
+  double trained = 0, trained_reached = 0;
+  for (std::size_t i = log.rows.size() - 3; i < log.rows.size(); ++i) {
+    trained += log.rows[i][ret] / 3;
+    trained_reached += log.rows[i][reached] / 3;
+  }
+  const Evaluation still = evaluate(nullptr);
+  const auto policy = NetworkPolicy::load_checkpoint(dir / "policy.ckpt", NetworkKind::kBlind);
+  const Evaluation learned = evaluate(policy.get());
+  std::cerr << "point mass: rollout return " << untrained << " untrained -> " << trained
+            << " (last 3 iterations), reached " << log.rows.front()[reached] << " -> "
+            << trained_reached << "; mean action: return " << learned.mean_return << " (zero force "
+            << still.mean_return << "), final distance " << learned.mean_final_distance_m
+            << " m (zero force " << still.mean_final_distance_m << " m); " << cpu_s << " s CPU, "
+            << wall_s << " s wall\n";
+  EXPECT_LT(untrained, -0.9);
+  EXPECT_GT(trained, -0.7);
+  EXPECT_GT(trained_reached, 0.5);
+  EXPECT_GT(still.mean_final_distance_m, 0.5);  // the task is not solved by doing nothing
+  EXPECT_GT(learned.mean_return, -0.6);
+  EXPECT_LT(learned.mean_final_distance_m, 0.15);
+}
+
+}  // namespace
+}  // namespace unipoint
