@@ -9,10 +9,10 @@ std::size_t fuse_to_base(std::span<const SensorFrameView> frames, const BoxB& to
   std::size_t total = 0;
   for (const SensorFrameView& f : frames) total += f.points_S.size();
   std::size_t dropped = 0;
+  cloud_B->points.reserve(cloud_B->points.size() + total);
 #if UNIPOINT_VOXEL_SSE2
   // (a four-lane version of this loop, as in PointPipeline::push_frames, ran more instructions
   // under callgrind: the output is one 20-byte Point per kept point either way)
-  cloud_B->points.reserve(cloud_B->points.size() + total);
   const simd::Box torso(torso_B);
   for (const SensorFrameView& f : frames) {
     const simd::Pose pose(f.T_BS);
@@ -29,7 +29,6 @@ std::size_t fuse_to_base(std::span<const SensorFrameView> frames, const BoxB& to
     }
   }
 #else
-  cloud_B->points.reserve(cloud_B->points.size() + total);
   for (const SensorFrameView& f : frames) {
     const Eigen::Matrix3f R_BS = f.T_BS.linear();
     const Eigen::Vector3f t_BS = f.T_BS.translation();
