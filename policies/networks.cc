@@ -274,6 +274,13 @@ void ActorCriticImpl::scale_mean_head(float scale) {
   mean_head_->bias.zero_();
 }
 
+void ActorCriticImpl::set_action_log_std(float log_std) {
+  if (!log_std_.defined())
+    throw std::runtime_error("set_action_log_std: this network's log-std is state-dependent (log_std_mode)");
+  torch::NoGradGuard no_grad;
+  log_std_.fill_(log_std);
+}
+
 ObsFieldMask ActorCriticImpl::actor_fields() const {
   return network_kind_info(config_.kind).actor_fields;
 }

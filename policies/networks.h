@@ -163,6 +163,9 @@ class ActorCriticImpl : public torch::nn::Module {
   const torch::Tensor& proprio_norm_inv_std() const { return proprio_inv_std_; }
   // Multiplies the mean head's weights by `scale` and zeroes its bias (a trainer's initialization).
   void scale_mean_head(float scale);
+  // Sets the state-independent log-std (a warm start's new exploration noise); throws when the
+  // log-std is state-dependent (a head, not one parameter).
+  void set_action_log_std(float log_std);
   ObsFieldMask actor_fields() const;
   int num_tokens() const;
   // Cross-attention weights of the last actor() [B, heads, N]; undefined without cross-attention.

@@ -186,6 +186,7 @@ class Trainer {
     if (options_.resume) {
       load_state();
     } else {
+      if (!options_.init_from.empty()) warm_start();
       venv_->reset_all();
     }
     std::unique_ptr<TrainingLog> log;
@@ -556,6 +557,7 @@ class Trainer {
           {"proprio_stats", stats_to_json(proprio_stats_)},
           {"privileged_stats", stats_to_json(privileged_stats_)},
       };
+      if (!init_from_.is_null()) state["init_from"] = init_from_;
       nlohmann::json envs = nlohmann::json::array();
       for (const std::string& s : per_rank) envs.push_back(nlohmann::json::parse(s));
       state["envs"] = envs;
@@ -597,28 +599,73 @@ class Trainer {
     venv_->write_observations(&obs_);
   }
 
-  void load_state() {
-    const std::filesystem::path path = options_.out_dir / kStateFile;
+  // Opens `dir`'s trainer state; `flag` (--resume, --init-from) names the option in errors.
+  static void open_state(const std::filesystem::path& dir, const char* flag,
+                         torch::serialize::InputArchive* archive, nlohmann::json* st) {
+    const std::filesystem::path path = dir / kStateFile;
     if (!std::filesystem::exists(path))
-      throw std::runtime_error("--resume " + options_.out_dir.string() + ": no " + kStateFile +
+      throw std::runtime_error(std::string(flag) + " " + dir.string() + ": no " + kStateFile +
                                " (the run never reached a checkpoint, or this is not a run folder)");
-    torch::serialize::InputArchive archive;
     try {
-      archive.load_from(path.string());
+      archive->load_from(path.string());
     } catch (const c10::Error& e) {
       throw std::runtime_error("trainer state '" + path.string() + "': cannot be read (" +
                                e.msg().substr(0, e.msg().find('\n')) + ")");
     }
     c10::IValue value;
-    if (!archive.try_read("state", value) || !value.isString())
+    if (!archive->try_read("state", value) || !value.isString())
       throw std::runtime_error("trainer state '" + path.string() + "': no 'state' entry");
-    nlohmann::json st;
     try {
-      st = nlohmann::json::parse(value.toStringRef());
-      const std::string policy = st.at("policy").get<std::string>();
-      if (policy != network_kind_info(config_.policy).name)
-        throw std::runtime_error("field 'policy' is '" + policy + "', this run trains '" +
-                                 std::string(network_kind_info(config_.policy).name) + "'");
+      *st = nlohmann::json::parse(value.toStringRef());
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
+    }
+  }
+
+  void check_policy_kind(const nlohmann::json& st) const {
+    const std::string policy = st.at("policy").get<std::string>();
+    if (policy != network_kind_info(config_.policy).name)
+      throw std::runtime_error("field 'policy' is '" + policy + "', this run trains '" +
+                               std::string(network_kind_info(config_.policy).name) + "'");
+  }
+
+  void warm_start() {
+    const std::filesystem::path path = options_.init_from / kStateFile;
+    torch::serialize::InputArchive archive;
+    nlohmann::json st;
+    open_state(options_.init_from, "--init-from", &archive, &st);
+    try {
+      check_policy_kind(st);
+      stats_from_json(st.at("proprio_stats"), &proprio_stats_);
+      stats_from_json(st.at("privileged_stats"), &privileged_stats_);
+      torch::serialize::InputArchive model;
+      archive.read("model", model);
+      net_->load(model);
+      net_->set_action_log_std(config_.network.init_log_std);
+      init_from_ = {{"dir", options_.init_from.string()},
+                    {"iteration", st.at("iteration").get<int>()},
+                    {"env_steps", st.at("env_steps").get<std::int64_t>()},
+                    {"wall_time_s", st.at("wall_time_s").get<double>()}};
+      // a warm start of a warm start keeps the whole lineage
+      if (st.contains("init_from")) init_from_["init_from"] = st.at("init_from");
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
+    } catch (const c10::Error& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': weights do not fit this network (" +
+                               e.msg().substr(0, e.msg().find('\n')) + ")");
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("--init-from: trainer state '" + path.string() + "': " + e.what());
+    }
+  }
+
+  void load_state() {
+    const std::filesystem::path path = options_.out_dir / kStateFile;
+    torch::serialize::InputArchive archive;
+    nlohmann::json st;
+    open_state(options_.out_dir, "--resume", &archive, &st);
+    try {
+      check_policy_kind(st);
+      if (st.contains("init_from")) init_from_ = st.at("init_from");
       if (st.at("ranks").get<int>() != ranks_)
         throw std::runtime_error("field 'ranks' is " + std::to_string(st.at("ranks").get<int>()) +
                                  ": resume with the same number of MPI ranks (" +
@@ -671,6 +718,7 @@ class Trainer {
   int iteration_ = 0;
   std::int64_t env_steps_ = 0;
   double wall_time_s_ = 0;
+  nlohmann::json init_from_;  // the warm start's source run (null: initialized from the seed)
 };
 
 }  // namespace

@@ -34,6 +34,11 @@ namespace unipoint {
 struct TrainOptions {
   std::filesystem::path out_dir;
   bool resume = false;
+  // Warm start (a new run, not a resume): the network weights and observation normalizers come
+  // from the last checkpoint of the run in this folder (same policy kind); the action log-std is
+  // set to config.network.init_log_std, and the optimizer, learning rate, environments,
+  // curriculum and counters start fresh. Empty: initialize from config.seed.
+  std::filesystem::path init_from;
   bool progress = true;                             // progress bar / periodic lines
   const std::atomic<bool>* stop_requested = nullptr;  // set by SIGINT/SIGTERM: checkpoint, stop
 };

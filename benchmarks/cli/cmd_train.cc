@@ -1,7 +1,10 @@
 // `unipoint train --policy KIND [--config FILE] --out DIR`: PPO with the paper's recipe
 // (policies/ppo_trainer.h). `--resume DIR` continues a run exactly from its last checkpoint; a
-// first SIGINT/SIGTERM finishes the iteration, checkpoints and stops.
+// first SIGINT/SIGTERM finishes the iteration, checkpoints and stops. `--init-from DIR --out NEW`
+// starts a new run from DIR's trained weights (a warm start; TrainOptions::init_from), with the
+// configuration of DIR unless --config says otherwise, and --action-std to restart exploration.
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -22,6 +25,8 @@ struct TrainArgs {
   std::string config;
   std::string out;
   std::string resume;
+  std::string init_from;
+  double action_std = -1;
   int iterations = -1;
   int num_envs = -1;
   int threads = -1;
@@ -49,6 +54,7 @@ TrainConfig build_config(const std::filesystem::path& config_yaml, const nlohman
   if (o.contains("seed")) c.seed = o["seed"].get<std::uint64_t>();
   if (o.contains("iterations")) c.iterations = o["iterations"].get<int>();
   if (o.contains("threads")) c.threads = o["threads"].get<int>();
+  if (o.contains("init_log_std")) c.network.init_log_std = o["init_log_std"].get<float>();
   finalize_train_config(&c);
   return c;
 }
@@ -72,21 +78,33 @@ void run_train(const TrainArgs& a) {
     if (!a.policy.empty() && policy_kind(a.policy) != policy_kind(run.at("policy").get<std::string>()))
       throw std::runtime_error("--policy " + a.policy + ": the run in " + dir.string() + " trains '" +
                                run.at("policy").get<std::string>() + "'");
-    if (!a.config.empty() || a.num_envs > 0 || a.seed >= 0)
-      throw std::runtime_error("train --resume: the run keeps its configuration, environment count "
-                               "and seed; only --iterations and --threads may change");
+    if (!a.config.empty() || a.num_envs > 0 || a.seed >= 0 || !a.init_from.empty() || a.action_std > 0)
+      throw std::runtime_error("train --resume: the run keeps its configuration, environment count, "
+                               "seed and initialization; only --iterations and --threads may change");
   } else {
     if (a.policy.empty()) throw std::runtime_error("train: give --policy (unipoint, blind, height, cnn, concat, ...)");
     policy_kind(a.policy);  // fails early on an unknown name
     if (std::filesystem::exists(dir / "trainer_state.pt"))
       throw std::runtime_error("train: " + dir.string() +
                                " already holds a run; continue it with --resume or choose another --out");
+    // a warm start trains with its source run's configuration unless --config names another
+    std::string config_source = a.config;
+    if (!a.init_from.empty()) {
+      if (!std::filesystem::exists(std::filesystem::path(a.init_from) / "trainer_state.pt"))
+        throw std::runtime_error("--init-from " + a.init_from + ": no trainer_state.pt (not a run folder)");
+      if (config_source.empty()) config_source = (std::filesystem::path(a.init_from) / "config.yaml").string();
+    } else if (a.action_std > 0) {
+      throw std::runtime_error("train: --action-std restarts a warm start's exploration; use it with "
+                               "--init-from (a fresh run's is network.init_log_std)");
+    }
     std::filesystem::create_directories(dir);
-    write_file_atomic(config_copy, a.config.empty() ? std::string("{}\n") : read_file(a.config));
+    write_file_atomic(config_copy, config_source.empty() ? std::string("{}\n") : read_file(config_source));
     run = {{"policy", a.policy}, {"overrides", nlohmann::json::object()},
-           {"config_source", a.config.empty() ? "(defaults)" : a.config}};
+           {"config_source", config_source.empty() ? "(defaults)" : config_source}};
     if (a.num_envs > 0) run["overrides"]["num_envs"] = a.num_envs;
     if (a.seed >= 0) run["overrides"]["seed"] = a.seed;
+    if (a.action_std > 0) run["overrides"]["init_log_std"] = std::log(a.action_std);
+    if (!a.init_from.empty()) run["init_from"] = a.init_from;
   }
   // --iterations and --threads may change from session to session (threads do not change results)
   if (a.iterations > 0) run["overrides"]["iterations"] = a.iterations;
@@ -97,13 +115,17 @@ void run_train(const TrainArgs& a) {
   TrainOptions o;
   o.out_dir = dir;
   o.resume = resume;
+  if (!resume && !a.init_from.empty()) o.init_from = a.init_from;
   o.stop_requested = &stop_flag();
   install_stop_signal();
   if (mpi::rank() == 0)
     std::cerr << "train: " << network_kind_info(config.policy).name << ", " << config.num_envs
               << " environments x " << mpi::size() << " rank(s), " << config.threads
               << " simulation thread(s), iterations up to " << config.iterations << " -> "
-              << dir.string() << (resume ? " (resuming)" : "") << "\n";
+              << dir.string() << (resume ? " (resuming)" : "")
+              << (o.init_from.empty() ? "" : " (weights from " + o.init_from.string() + ", action std " +
+                                                 std::to_string(std::exp(config.network.init_log_std)) + ")")
+              << "\n";
   TrainSummary s;
   try {
     s = run_training(config, o);
@@ -125,6 +147,11 @@ CommandRegistrar train_registrar(20, "train", [](CLI::App& app) {
   sub->add_option("--config", args->config, "Training YAML (policies/train_config.h; default: the paper's recipe)");
   sub->add_option("--out", args->out, "Run folder");
   sub->add_option("--resume", args->resume, "Continue the run in this folder from its last checkpoint");
+  sub->add_option("--init-from", args->init_from,
+                  "Warm start: a new run from this run folder's trained weights and normalizers")->check(CLI::ExistingDirectory);
+  sub->add_option("--action-std", args->action_std,
+                  "With --init-from: the action noise std to restart exploration at (default: the config's)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--iterations", args->iterations, "Total PPO iterations of the run")->check(CLI::PositiveNumber);
   sub->add_option("--num-envs", args->num_envs, "Environments per rank")->check(CLI::PositiveNumber);
   sub->add_option("--threads", args->threads, "Simulation threads per rank")->check(CLI::PositiveNumber);
