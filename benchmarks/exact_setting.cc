@@ -15,15 +15,15 @@ ExactSetting read_exact_setting(const ConfigNode& node) {
   for (TerrainType t : kAllTerrainTypes) {
     // the terrain column would be ambiguous between a setting and a level of that type
     if (s.name == terrain_type_name(t)) {
-      node.find("name")->fail("a setting may not be named like a terrain type ('" + s.name +
-                              "'); name it by its value, e.g. '" + s.name + "_20cm'");
+      node.fail_key("name", "a setting may not be named like a terrain type ('" + s.name +
+                                "'); name it by its value, e.g. '" + s.name + "_20cm'");
     }
   }
   const std::string terrain = r.require<std::string>("terrain");
   try {
     s.type = parse_terrain_type(terrain);
   } catch (const std::runtime_error& e) {
-    node.find("terrain")->fail(e.what());
+    node.fail_key("terrain", e.what());
   }
   for (const DifficultyRange& range : difficulty_ranges(s.type)) {
     const std::string key(range.parameter);
@@ -31,11 +31,11 @@ ExactSetting read_exact_setting(const ConfigNode& node) {
     if (s.type == TerrainType::kSlope && r.has("incline_deg")) {
       if (r.has(key)) node.fail("give either 'incline_deg' or '" + key + "', not both");
       const double deg = r.require<double>("incline_deg");
-      if (!(deg > 0.0 && deg < 90.0)) node.find("incline_deg")->fail("expected 0 < degrees < 90");
+      if (!(deg > 0.0 && deg < 90.0)) node.fail_key("incline_deg", "expected 0 < degrees < 90");
       v = std::tan(deg * std::numbers::pi / 180.0);
     } else if (r.has(key)) {
       v = r.require<double>(key);
-      if (!(v > 0.0) || !std::isfinite(v)) node.find(key)->fail("expected a positive value (SI)");
+      if (!(v > 0.0) || !std::isfinite(v)) node.fail_key(key, "expected a positive value (SI)");
     } else {
       node.fail("setting '" + s.name + "': missing '" + key + "' (" + std::string(range.unit) +
                 ") of terrain '" + terrain + "'" +
@@ -46,7 +46,7 @@ ExactSetting read_exact_setting(const ConfigNode& node) {
   std::string direction = "forward";
   r.read("direction", &direction);
   if (direction != "forward" && direction != "backward") {
-    node.find("direction")->fail("expected 'forward' or 'backward'");
+    node.fail_key("direction", "expected 'forward' or 'backward'");
   }
   s.backward = direction == "backward";
   r.finish();

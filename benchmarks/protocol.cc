@@ -173,11 +173,11 @@ Protocol read_protocol(const ConfigNode& root) {
   r.finish();
   for (const auto& [key, v] : {std::pair{"training_seeds", p.training_seeds},
                                {"envs", p.envs}, {"rollouts", p.rollouts}}) {
-    if (v <= 0) root.find(key)->fail("expected a positive integer");
+    if (v <= 0) root.fail_key(key, "expected a positive integer");
   }
   if (p.command_vx_mps == 0.0 || std::abs(p.command_vx_mps) > 1.2) {
-    root.find("command_vx_mps")->fail("expected a non-zero speed within the training range "
-                                       "[-1.0, 1.2] m/s");
+    root.fail_key("command_vx_mps",
+                  "expected a non-zero speed within the training range [-1.0, 1.2] m/s");
   }
   return p;
 }

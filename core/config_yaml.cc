@@ -88,6 +88,16 @@ void ConfigNode::fail(std::string_view message) const {
   throw ConfigError(where + ": key '" + key_path_ + "': " + std::string(message));
 }
 
+void ConfigNode::fail_key(std::string_view key, std::string_view message) const {
+  if (node_.IsMap()) {
+    if (auto child = find(key)) child->fail(message);
+  }
+  const std::string path =
+      key_path_.empty() ? std::string(key) : key_path_ + "." + std::string(key);
+  ConfigNode(node_, source_, path)
+      .fail(std::string(message) + " (not in the file: the default value)");
+}
+
 template <typename T>
 T ConfigNode::as() const {
   if constexpr (std::is_same_v<T, std::vector<double>> ||

@@ -54,6 +54,11 @@ class ConfigNode {
 
   // Throws ConfigError: "<source>:<line>:<col>: key '<path>': <message>".
   [[noreturn]] void fail(std::string_view message) const;
+  // Fails naming `key` of this map, whether or not the file has it (a value checked after
+  // reading may be a default, or a default that a sibling key made invalid). Present: as
+  // fail() at that key's line. Absent (or this node is not a map): at this node's line, with
+  // key path "<path>.<key>" and "(not in the file: the default value)" after the message.
+  [[noreturn]] void fail_key(std::string_view key, std::string_view message) const;
 
  private:
   YAML::Node node_;

@@ -64,7 +64,7 @@ EnvConfig read_env_config(const ConfigNode& node) {
     sr.read("crop_aware_casting", &c.sensors.crop_aware_casting);
     sr.read("crop_margin_m", &c.sensors.crop_margin_m);
     if (!(c.sensors.crop_margin_m >= 0.0f)) {
-      sr.child("crop_margin_m")->fail("expected a non-negative margin in metres");
+      n->fail_key("crop_margin_m", "expected a non-negative margin in metres");
     }
     if (auto j = sr.child("jt128")) c.sensors.jt128 = read_jt128_config(*j);
     if (auto d = sr.child("d435i")) c.sensors.d435i = read_d435i_config(*d);
@@ -74,10 +74,10 @@ EnvConfig read_env_config(const ConfigNode& node) {
   }
   r.finish();
   if (!(c.physics_dt_s > 0 && c.physics_dt_s <= 0.01)) {
-    node.find("physics_dt_s")->fail("expected a physics step in (0, 0.01] s");
+    node.fail_key("physics_dt_s", "expected a physics step in (0, 0.01] s");
   }
-  if (c.substeps < 1) node.find("substeps")->fail("expected at least 1 substep");
-  if (c.max_action_delay_s < 0) node.find("max_action_delay_s")->fail("expected >= 0 s");
+  if (c.substeps < 1) node.fail_key("substeps", "expected at least 1 substep");
+  if (c.max_action_delay_s < 0) node.fail_key("max_action_delay_s", "expected >= 0 s");
   return c;
 }
 

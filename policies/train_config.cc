@@ -5,13 +5,6 @@
 namespace unipoint {
 namespace {
 
-// Fails at `key` of `map` when present, else at the map itself (a default that a sibling key
-// made invalid).
-[[noreturn]] void fail_at(const ConfigNode& map, std::string_view key, std::string_view message) {
-  if (auto n = map.find(key)) n->fail(message);
-  map.fail(std::string(key) + ": " + std::string(message));
-}
-
 LearningRateSchedule schedule_from_node(const ConfigNode& n) {
   const std::string s = n.as<std::string>();
   if (s == "fixed") return LearningRateSchedule::kFixed;
@@ -42,7 +35,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   r.read("normalized_clip", &c.normalized_clip);
   r.finish();
   auto check = [&](bool ok, const char* key, const char* expected) {
-    if (!ok) fail_at(node, key, expected);
+    if (!ok) node.fail_key(key, expected);
   };
   check(c.learning_rate > 0, "learning_rate", "expected a learning rate > 0");
   check(c.gamma > 0 && c.gamma <= 1, "gamma", "expected gamma in (0, 1]");
@@ -104,7 +97,7 @@ TrainConfig read_train_config(const ConfigNode& node) {
     nr.read("mean_head_init_scale", &c.mean_head_init_scale);
     nr.finish();
     if (!(c.mean_head_init_scale >= 0.0f && c.mean_head_init_scale <= 1.0f))
-      fail_at(*n, "mean_head_init_scale", "expected a factor in [0, 1]");
+      n->fail_key("mean_head_init_scale", "expected a factor in [0, 1]");
   }
   if (auto n = r.child("ppo")) c.ppo = read_ppo_config(*n);
   if (auto n = r.child("env")) c.env = read_env_config(*n);
@@ -113,16 +106,16 @@ TrainConfig read_train_config(const ConfigNode& node) {
     cr.read("max_initial_level", &c.curriculum.max_initial_level);
     cr.finish();
     if (c.curriculum.max_initial_level < 0 || c.curriculum.max_initial_level >= kNumLevels)
-      fail_at(*n, "max_initial_level", "expected a level in [0, 9]");
+      n->fail_key("max_initial_level", "expected a level in [0, 9]");
   }
   r.finish();
-  if (c.num_envs < 1) fail_at(node, "num_envs", "expected at least 1 environment");
-  if (c.threads < 1) fail_at(node, "threads", "expected at least 1 thread");
-  if (c.learn_threads < 1) fail_at(node, "learn_threads", "expected at least 1 thread");
-  if (c.iterations < 1) fail_at(node, "iterations", "expected at least 1 iteration");
-  if (c.checkpoint_every < 1) fail_at(node, "checkpoint_every", "expected at least 1 iteration");
+  if (c.num_envs < 1) node.fail_key("num_envs", "expected at least 1 environment");
+  if (c.threads < 1) node.fail_key("threads", "expected at least 1 thread");
+  if (c.learn_threads < 1) node.fail_key("learn_threads", "expected at least 1 thread");
+  if (c.iterations < 1) node.fail_key("iterations", "expected at least 1 iteration");
+  if (c.checkpoint_every < 1) node.fail_key("checkpoint_every", "expected at least 1 iteration");
   if (c.ppo.minibatches > c.num_envs * c.ppo.steps_per_env)
-    fail_at(node, "ppo", "more minibatches than samples per iteration");
+    node.fail_key("ppo", "more minibatches than samples per iteration");
   finalize_train_config(&c);
   return c;
 }

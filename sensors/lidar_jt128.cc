@@ -87,7 +87,7 @@ Jt128Config read_jt128_config(const ConfigNode& node) {
   r.read("channel_file", &channel_file);
   r.finish();
   if (cfg.rate_hz != 10.0 && cfg.rate_hz != 20.0) {
-    r.child("rate_hz")->fail("expected 10 or 20 (Hz), the JT128's two spin rates");
+    node.fail_key("rate_hz", "expected 10 or 20 (Hz), the JT128's two spin rates");
   }
   if (!(cfg.range_min_m >= 0 && cfg.range_max_m > cfg.range_min_m)) {
     node.fail("expected 0 <= range_min_m < range_max_m");

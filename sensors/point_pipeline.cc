@@ -13,9 +13,9 @@ PointPipelineConfig read_point_pipeline_config(const ConfigNode& node) {
   r.read("tokens_per_frame", &k);
   r.read("frames", &g);
   r.finish();
-  if (!(cfg.voxel_m > 0.0f)) r.child("voxel_m")->fail("expected a positive voxel size in metres");
-  if (k <= 0) r.child("tokens_per_frame")->fail("expected a positive integer");
-  if (g <= 0) r.child("frames")->fail("expected a positive integer");
+  if (!(cfg.voxel_m > 0.0f)) node.fail_key("voxel_m", "expected a positive voxel size in metres");
+  if (k <= 0) node.fail_key("tokens_per_frame", "expected a positive integer");
+  if (g <= 0) node.fail_key("frames", "expected a positive integer");
   cfg.tokens_per_frame = static_cast<std::size_t>(k);
   cfg.frames = static_cast<std::size_t>(g);
   // reject a voxel size that does not tile the box here, where the message can name the key

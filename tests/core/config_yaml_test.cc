@@ -102,6 +102,29 @@ TEST(ConfigYaml, MissingRequiredKey) {
   EXPECT_THAT(msg, HasSubstr("key 'terrain.type': required key is missing (expected a string)"));
 }
 
+// A value checked after reading may be a default: failing at its key must work whether or not
+// the file has the key (engine/env_config.cc once dereferenced find()'s nullopt here).
+TEST(ConfigYaml, FailKeyNamesFileAndKeyWhenTheKeyIsAbsent) {
+  const auto root = ConfigNode::parse("env:\n  physics_dt_s: 0.005\n", "train.yaml");
+  const ConfigNode env = *root.find("env");
+  EXPECT_EQ(error_of([&] { env.fail_key("substeps", "expected at least 1 substep"); }),
+            "train.yaml:2:3: key 'env.substeps': expected at least 1 substep "
+            "(not in the file: the default value)");
+  // at the document root, and on an empty section ("env:" with nothing under it)
+  EXPECT_THAT(error_of([&] { root.fail_key("iterations", "expected at least 1 iteration"); }),
+              HasSubstr("train.yaml:1:1: key 'iterations': expected at least 1 iteration"));
+  const auto empty = ConfigNode::parse("env:\n", "e.yaml");
+  // (yaml-cpp marks an empty value where its line ends: 2:1 here)
+  EXPECT_THAT(error_of([&] { empty.find("env")->fail_key("substeps", "expected >= 1"); }),
+              HasSubstr("e.yaml:2:1: key 'env.substeps': expected >= 1 (not in the file"));
+}
+
+TEST(ConfigYaml, FailKeyPointsAtThePresentKey) {
+  const auto root = ConfigNode::parse("env:\n  physics_dt_s: 0.005\n  substeps: 0\n", "t.yaml");
+  EXPECT_EQ(error_of([&] { root.find("env")->fail_key("substeps", "expected at least 1"); }),
+            "t.yaml:3:13: key 'env.substeps': expected at least 1");
+}
+
 TEST(ConfigYaml, SequenceElementsCarryIndexInPath) {
   const auto root = ConfigNode::parse("boxes:\n  - {size: 1}\n  - {size: big}\n", "c.yaml");
   MapReader top(root);
