@@ -10,6 +10,7 @@ find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)  # policies/learning_curve.cc writes learning_curve.png
 # MPI (OpenMPI) for distributed training and sharded evaluation; optional: without it
 # core/mpi_comm.cc is a one-rank fallback. Only the C API is used (no deprecated C++ bindings).
 option(UNIPOINT_WITH_MPI "Use MPI when found" ON)

@@ -5,7 +5,7 @@ set(TORCH_SOURCES torch_runtime.cc networks.cc torch_policies.cc ppo_trainer.cc 
 unipoint_library(unipoint_policies
   SOURCES ${TORCH_SOURCES} humanoid_rollout_env.cc network_kind.cc policy.cc train_config.cc training_log.cc running_stats.cc gae.cc learning_curve.cc plugin_policy.cc process_policy.cc compute_table.cc unipoint_fast.cc
   PUBLIC_DEPS unipoint_core unipoint_engine
-  PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
 # torch's own headers warn under -Wextra; they are third-party, so mark them SYSTEM
 target_include_directories(unipoint_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 # the C-ABI header is meant for plug-in authors: include it as "unipoint/policy_plugin.h"

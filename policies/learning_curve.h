@@ -1,8 +1,9 @@
 #pragma once
 // What a training run tells its readers: learning_curve.svg (episode return, success rate and
-// mean terrain level over environment steps, read from log.csv) and training_card.md (how the
-// checkpoint was made: steps, wall time, machine, seed, curriculum levels). Both written
-// atomically at every checkpoint.
+// mean terrain level over environment steps, read from log.csv), learning_curve.png (the same
+// panels rasterized with libpng: frames and curves, no text; the SVG carries the titles and
+// y ranges) and training_card.md (how the checkpoint was made: steps, wall time, machine, seed,
+// curriculum levels, the last iterations' figures). All written atomically at every checkpoint.
 
 #include <cstdint>
 #include <filesystem>
@@ -24,10 +25,13 @@ struct TrainingCard {
   std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
 };
 
-// Reads `log_csv` and writes an SVG with three panels sharing the x axis (environment steps).
+// Reads `log_csv` and writes an SVG with three panels sharing the x axis (environment steps),
+// and the same figure as a PNG next to it (`svg` with the extension .png; 640 x 550 pixels).
 void write_learning_curve(const std::filesystem::path& log_csv, const std::filesystem::path& svg);
 
-// training_card.md in `dir`, including the last log row's return, success and levels.
+// training_card.md in `dir`, with the last 20 log rows' figures: episode return, length,
+// success and fall rate per episode (each row weighted by its `episodes`, rows without any
+// skipped), mean level and throughput as means over the rows.
 void write_training_card(const std::filesystem::path& dir, const TrainingCard& card);
 
 }  // namespace unipoint

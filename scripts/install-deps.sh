@@ -26,8 +26,8 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev
   # neural networks: libtorch and the threaded OpenBLAS it must run on (reference BLAS is ~40x slower)
   libtorch-dev libopenblas0-pthread
-  # configuration, command line, JSON
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  # configuration, command line, JSON; PNG for the training learning curve
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libpng-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # off-screen rendering and video

@@ -6,6 +6,10 @@ foreach(folder core terrains robots sensors engine render policies benchmarks)
     unipoint_test_dir(unipoint_${folder}_tests ${folder} unipoint_${folder})
   endif()
 endforeach()
+# tests/policies/learning_curve_test.cc decodes learning_curve.png with libpng itself
+if(TARGET unipoint_policies_tests)
+  target_link_libraries(unipoint_policies_tests PRIVATE PNG::PNG)
+endif()
 
 # core/mpi_comm under a real launcher: 2 ranks (more than this machine's cores is fine with
 # --oversubscribe). CI runs as root, which OpenMPI refuses unless told it is intended.
