@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sensors/fast_normal.h"
+
 namespace unipoint {
 namespace {
 
@@ -28,6 +30,8 @@ void SensorRig::reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t e
   pattern_ = make_jt128_pattern(
       config_.jt128, jitter_channels(nominal_channels_, config_.jt128.calibration_jitter_deg, calib));
   lidar_rng_ = make_stream(run_seed, env, mix64(episode), StreamPurpose::kLidarNoise);
+  lidar_noise_key_ = lidar_rng_();
+  lidar_frame_index_ = 0;
   camera_rng_ = make_stream(run_seed, env, episode, StreamPurpose::kCameraNoise);
   sample_rng_ = make_stream(run_seed, env, episode, StreamPurpose::kVoxelSampling);
   degrade_rng_ = DegradationStreams::make(run_seed, env, episode);
@@ -45,6 +49,7 @@ void SensorRig::reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t e
   for (DepthImage& d : depth_) d = DepthImage{};
   pipeline_.reset();
   fused_B_.clear();
+  fused_kept_ = 0;
   counts_ = RayCounts{};
 }
 
@@ -59,41 +64,29 @@ void SensorRig::cast(Kind kind, const RayScene& scene, const Eigen::Isometry3d& 
   const bool lidar = kind == Kind::kLidar;
   // the LiDAR's housing (on the head, within its minimum range) is no obstacle to its own rays
   const float tmin = config_.self_occlusion && lidar ? config_.jt128.range_min_m : 0.0f;
-  const bool crop = config_.crop_aware_casting;
-  // crop-aware casting happens in the base frame of now: the box grown by the margin
+  // crop-aware casting (the LiDAR only) happens in the base frame of now: the box grown by the margin
+  const bool crop = config_.crop_aware_casting && lidar;
   const Eigen::Isometry3f X_BS = (X_WB.inverse() * X_WS).cast<float>();
   const Eigen::Array3f lo_B = config_.pipeline.crop_B.min_B.array() - margin_m;
   const Eigen::Array3f hi_B = config_.pipeline.crop_B.max_B.array() + margin_m;
-  float camera_far_x_S = kMaxRange_m;  // cameras: the grown box's farthest depth
-  if (crop && !lidar) {
-    const Eigen::Isometry3f X_SB = X_BS.inverse();
-    camera_far_x_S = 0.0f;
-    for (int c = 0; c < 8; ++c) {
-      const Eigen::Vector3f corner_B((c & 1) ? hi_B.x() : lo_B.x(), (c & 2) ? hi_B.y() : lo_B.y(),
-                                     (c & 4) ? hi_B.z() : lo_B.z());
-      camera_far_x_S = std::max(camera_far_x_S, (X_SB * corner_B).x());
-    }
-  }
   rays_.resize(n);
   cast_index_.resize(n);
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f& d_S = dirs_S[first + i];
     float tmax = kMaxRange_m;
-    if (crop && lidar) {
+    if (crop) {
       // slab test of the ray against the grown box, in B: [t_in, t_out] inside it
       const Eigen::Array3f d_B = (X_BS.linear() * d_S).array();
       const Eigen::Array3f o_B = X_BS.translation().array();
       const Eigen::Array3f inv = d_B.inverse();
       const Eigen::Array3f t_a = (lo_B - o_B) * inv, t_b = (hi_B - o_B) * inv;
       const float t_in = t_a.min(t_b).maxCoeff(), t_out = t_a.max(t_b).minCoeff();
-      // missing the box, or leaving it before the minimum range: nothing to cast
+      // missing the box, or leaving it before the minimum range: nothing to cast (range noise
+      // moves a return along its ray, which never enters the box)
       if (!(t_out >= std::max(t_in, config_.jt128.range_min_m))) continue;
-      tmax = std::min(tmax, t_out);
-    } else if (crop) {
-      // d_S.x() > 0 for every pixel; a box behind the camera leaves nothing to cast
-      if (!(camera_far_x_S > 0.0f)) continue;
-      tmax = std::min(tmax, camera_far_x_S / d_S.x());
+      // a surface beyond this cannot be measured inside the box
+      tmax = std::min(tmax, t_out + config_.jt128.range_noise_reach_m());
     }
     Ray& r = rays_[m];
     r.origin_W = o;
@@ -164,12 +157,19 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
       if (last > first) {
         // these points move to the base frame of the frame's end: grow the box by twice the
         // motion at the current speed until then (the speed may grow meanwhile)
-        const float margin = config_.crop_margin_m +
+        const float margin = config_.degradation.reach_m() + config_.crop_margin_m +
                              static_cast<float>(2.0 * point_speed * std::max(0.0, frame_end - t1_s));
         cast(Kind::kLidar, *scenes.lidar, X_WB, X_W_lidar, pattern_.direction_S, first, last, margin, &ranges_);
         for (std::size_t i = 0; i < ranges_.size(); ++i) {
           if (on_robot_[i]) continue;  // stopped on the robot: no return
-          const auto r = measure_lidar_range(config_.jt128, ranges_[i], lidar_rng_);
+          const float true_r = ranges_[i];
+          if (!(true_r >= config_.jt128.range_min_m && true_r <= config_.jt128.range_max_m)) continue;
+          // the noise of ray (frame, index): the same whether or not its neighbours were cast
+          const std::uint64_t ray = first + i;
+          const double z = config_.jt128.range_noise_sigma_m > 0
+                               ? keyed_standard_normal(draw_key(lidar_noise_key_, lidar_frame_index_, ray))
+                               : 0.0;
+          const auto r = measure_lidar_range(config_.jt128, true_r, z);
           if (!r) continue;
           lidar_building_S_.push_back(
               Point{pattern_.direction_S[first + i] * *r,
@@ -178,12 +178,14 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
         }
       }
       if (until >= frame_end - 1e-12) {
-        // frame complete: into the base frame with the mount pose of this moment
-        std::vector<Point> frame_B;
+        // frame complete: into the base frame with the mount pose of this moment (into the
+        // storage of the frame the buffer drops)
+        std::vector<Point> frame_B = lidar_frames_.take_spare();
         move_to_base(lidar_building_S_, X_BW * X_W_lidar, &frame_B);
         lidar_frames_.push(std::move(frame_B));
         lidar_building_S_.clear();
         lidar_frame_start_s_ = frame_end;
+        ++lidar_frame_index_;
       }
       t = until;
     }
@@ -199,7 +201,7 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
       const RayScene* camera_scenes[2] = {scenes.front, scenes.rear};
       for (int c = 0; c < 2; ++c) {
         cast(Kind::kCamera, *camera_scenes[c], X_WB, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(),
-             config_.crop_margin_m, &ranges_);
+             0.0f, &ranges_);
         DepthImage& depth = depth_[static_cast<std::size_t>(c)];
         depth = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
         // the image shows the robot where it is in view; its points are dropped
@@ -211,10 +213,11 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
           }
           for_points = &robot_free_;
         }
-        std::vector<Point> pts_S;
-        depth_image_to_points(config_.d435i, *for_points, static_cast<float>(t1_s), sources[c], &pts_S);
-        std::vector<Point> frame_B;
-        move_to_base(pts_S, X_BW * *poses[c], &frame_B);
+        camera_points_S_.clear();
+        depth_image_to_points(config_.d435i, *for_points, static_cast<float>(t1_s), sources[c],
+                              &camera_points_S_);
+        std::vector<Point> frame_B = buffers[c]->take_spare();
+        move_to_base(camera_points_S_, X_BW * *poses[c], &frame_B);
         buffers[c]->push(std::move(frame_B));
       }
     }
@@ -253,6 +256,7 @@ void SensorRig::end_control_step(const BoxB& torso_B) {
   // a blocked LiDAR sector is a sensor-frame operator; in the fused cloud it is applied by the
   // modality switches only (full cover = lidar_off)
   const std::size_t kept = fused_B_.points.size();
+  fused_kept_ = kept;
   degrade.outliers(&fused_B_.points);
   for (std::size_t i = kept; i < fused_B_.points.size(); ++i) pipeline_.add_point_B(fused_B_.points[i].p);
   pipeline_.end_frame(sample_rng_);

@@ -14,14 +14,19 @@
 // then start at its minimum range, so its own housing on the head top is not seen. Depth images
 // keep the robot's pixels (a real camera sees its own arm); only their points are dropped.
 //
-// Crop-aware casting (config.crop_aware_casting): only the points inside the policy's crop box
-// matter in training and evaluation, so a LiDAR ray that cannot reach the crop box (grown by
-// crop_margin_m) is not cast, and every other ray ends where it leaves that box; camera rays end
-// at the box's farthest depth along the optical axis (nearer surfaces are all a stereo pair can
-// occlude in-box pixels with, so the holes stay exact). The points inside the crop box are the
-// same as with full casting (test), up to the sensor noise draws of the rays not cast; full
-// casting stays the default (videos, point-cloud export). Depth images hold nothing beyond that
-// depth in this mode: keep it off for policies that read depth images.
+// Crop-aware casting (config.crop_aware_casting, on by default: training and evaluation): only
+// the points in reach of the policy's crop box matter (the crop box grown by how far the point
+// noise can carry a point into it, DegradationConfig::reach_m()), so a LiDAR ray that cannot reach
+// that region (grown further by the head's motion until the frame ends and crop_margin_m) is not
+// cast, and every other ray ends where it leaves it plus how far the range noise can move a return
+// along the ray (a surface beyond that cannot be measured inside). The camera rays are all cast
+// in full: the depth images stay exact for the policies that read them, and there is little to
+// save (they hit the ground near the robot).
+// The LiDAR's range noise is drawn per ray from a key (episode, frame, ray), not from a stream,
+// and the degradation acts only on the points in reach (sensors/degradation.h), so crop-aware and
+// full casting give the same points in reach, the same draws and the same tokens, bit for bit
+// (test), up to a head motion faster than the margin allows for. Full casting (videos, `unipoint
+// sensor dump`, point-cloud export: everything the sensors see) is crop_aware_casting: false.
 
 #include <Eigen/Geometry>
 
@@ -41,12 +46,13 @@ struct SensorRigConfig {
   bool lidar = true;
   bool cameras = true;
   bool self_occlusion = false;      // rays stop on the robot's links and are dropped (see above)
-  bool crop_aware_casting = false;  // cast only what can land in the crop box (see above)
-  // how far the crop box is grown for crop-aware casting, to cover the point noise (2 cm sigma:
-  // 5 sigma, so a point noised into the box from beyond has odds below 1e-6).
-  // LiDAR rays also get twice the head's motion relative to the base (measured over the last
-  // substep) until the sweep ends, since their points move to the base frame of the frame's end.
-  float crop_margin_m = 0.10f;
+  bool crop_aware_casting = true;   // cast only what can land in the crop box (see above)
+  // crop-aware casting grows the region in reach of the crop box (degradation.reach_m(), 8 cm at
+  // the paper's 2 cm point noise) by twice the head's motion relative to the base (measured over
+  // the last substep) until the sweep ends (the points move to the base frame of the frame's end)
+  // and by this slack, and casts each ray that meets it to where it leaves it plus the LiDAR's
+  // range-noise reach (jt128.range_noise_reach_m(), 5.4 cm).
+  float crop_margin_m = 0.02f;
   Jt128Config jt128;
   D435iConfig d435i;
   DegradationConfig degradation;  // the paper's training setting
@@ -90,7 +96,10 @@ class SensorRig {
   void write_tokens(float* tokens, float* mask) const { pipeline_.write_tokens(tokens, mask); }
   // The latest camera depth image (m, 0 invalid), `camera` 0 front, 1 rear; empty before the first.
   const DepthImage& depth(int camera) const { return depth_[static_cast<std::size_t>(camera)]; }
+  // The fused, degraded cloud of the last control step; its last last_outlier_count() points
+  // are the degradation's outliers.
   const PointCloud& last_fused_cloud_B() const { return fused_B_; }
+  std::size_t last_outlier_count() const { return fused_B_.points.size() - fused_kept_; }
   // The newest completed frame of one sensor, in the base frame at that frame's end (nullptr
   // before the first), without degradation.
   const std::vector<Point>* latest_frame_B(PointSource source) const;
@@ -108,8 +117,8 @@ class SensorRig {
  private:
   enum class Kind { kLidar, kCamera };
   // Casts dirs_S[first, last) from X_WS. (*ranges)[i]: range to the terrain, inf when the ray
-  // missed, was not cast, or (*on_robot)[i] says it stopped on the robot at that range.
-  // `margin_m`: how far the crop box is grown (crop-aware casting only).
+  // missed, was not cast, or on_robot_[i] says it stopped on the robot at that range.
+  // `margin_m`: how far the crop box is grown (crop-aware casting of the LiDAR only).
   void cast(Kind kind, const RayScene& scene, const Eigen::Isometry3d& X_WB,
             const Eigen::Isometry3d& X_WS, const std::vector<Eigen::Vector3f>& dirs_S,
             std::size_t first, std::size_t last, float margin_m, std::vector<float>* ranges);
@@ -124,6 +133,8 @@ class SensorRig {
   PointPipeline pipeline_;
 
   RandomEngine lidar_rng_, camera_rng_, sample_rng_;
+  std::uint64_t lidar_noise_key_ = 0;  // the episode's key of the per-ray range noise
+  std::uint64_t lidar_frame_index_ = 0;  // frames started since reset (part of the noise key)
   DegradationStreams degrade_rng_{make_stream(0, 0, 0, StreamPurpose::kPointNoise),
                                   make_stream(0, 0, 0, StreamPurpose::kPointDropout),
                                   make_stream(0, 0, 0, StreamPurpose::kPointOutliers)};
@@ -139,6 +150,7 @@ class SensorRig {
   int camera_frames_taken_ = 0;
   std::array<DepthImage, 2> depth_;
   PointCloud fused_B_;
+  std::size_t fused_kept_ = 0;  // fused_B_ before the outliers
   RayCounts counts_;
 
   std::vector<Ray> rays_;
@@ -147,6 +159,7 @@ class SensorRig {
   std::vector<float> ranges_;
   std::vector<std::uint8_t> on_robot_;       // per ray of the last cast: stopped on the robot
   DepthImage robot_free_;                   // scratch: a depth image without the robot's pixels
+  std::vector<Point> camera_points_S_;      // scratch: one camera frame's points, sensor frame
 };
 
 }  // namespace unipoint

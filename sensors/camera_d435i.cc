@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "sensors/fast_normal.h"
+
 namespace unipoint {
 double D435iConfig::fx_px() const {
   return 0.5 * width_px / std::tan(0.5 * hfov_deg * M_PI / 180.0);
@@ -93,7 +95,7 @@ DepthImage form_depth_image(const D435iConfig& c, const std::vector<Eigen::Vecto
       if (u < disparity) continue;
       double depth = zi;
       if (c.noise && c.subpixel_px > 0) {
-        depth += normal(rng, 0.0, c.depth_rms_m(zi));
+        depth += c.depth_rms_m(zi) * fast_standard_normal(rng);
       }
       img.depth_m[i] = static_cast<float>(depth);
     }

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "sensors/fast_normal.h"
+
 namespace unipoint {
 
 bool DegradationConfig::source_off(PointSource s) const {
@@ -79,7 +81,7 @@ void apply_dropout(float p, RandomEngine& rng, PointCloud* cloud) {
 void apply_noise(float sigma_m, RandomEngine& rng, PointCloud* cloud) {
   if (sigma_m <= 0.0f) return;
   for (Point& pt : cloud->points) {
-    for (int a = 0; a < 3; ++a) pt.p[a] += static_cast<float>(normal(rng, 0.0, sigma_m));
+    for (int a = 0; a < 3; ++a) pt.p[a] += static_cast<float>(sigma_m * fast_standard_normal(rng));
   }
 }
 
@@ -103,9 +105,12 @@ void draw_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng,
 
 void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCloud* cloud_B) {
   if (fraction <= 0.0f) return;
+  // the rate is per point in the crop box (the header says why), and the outliers carry the
+  // latest time of those points
   std::array<std::size_t, 4> per_source{};
   std::array<float, 4> latest_time{};
   for (const Point& p : cloud_B->points) {
+    if (!crop_B.contains(p.p)) continue;
     const auto s = static_cast<std::size_t>(p.source);
     ++per_source[s];
     latest_time[s] = std::max(latest_time[s], p.time_s);
@@ -115,13 +120,20 @@ void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCl
 
 bool StreamingDegrader::apply(Point* p) {
   if (config_.source_off(p->source)) return false;
+  const auto s = static_cast<std::size_t>(p->source);
+  // out of the crop box's reach: left as measured, no draws (the header says why)
+  const bool near = config_.in_reach(crop_B_, p->p);
+  if (!near) return true;
   if (config_.dropout > 0.0f && bernoulli(rng_->dropout, config_.dropout)) return false;
   if (config_.noise_sigma_m > 0.0f) {
-    for (int a = 0; a < 3; ++a) p->p[a] += static_cast<float>(normal(rng_->noise, 0.0, config_.noise_sigma_m));
+    for (int a = 0; a < 3; ++a) {
+      p->p[a] += static_cast<float>(config_.noise_sigma_m * fast_standard_normal(rng_->noise));
+    }
   }
-  const auto s = static_cast<std::size_t>(p->source);
-  ++per_source_[s];
-  latest_time_[s] = std::max(latest_time_[s], p->time_s);
+  if (crop_B_.contains(p->p)) {
+    ++per_source_[s];
+    latest_time_[s] = std::max(latest_time_[s], p->time_s);
+  }
   return true;
 }
 
@@ -133,14 +145,51 @@ void StreamingDegrader::outliers(std::vector<Point>* out) {
 void degrade_cloud(const DegradationConfig& c, const BoxB& crop_B, DegradationStreams* rng,
                    PointCloud* cloud_B) {
   std::erase_if(cloud_B->points, [&](const Point& p) { return c.source_off(p.source); });
-  apply_dropout(c.dropout, rng->dropout, cloud_B);
-  apply_noise(c.noise_sigma_m, rng->noise, cloud_B);
+  // dropout and noise on the points in reach, each operator over the whole cloud in order; the
+  // others pass untouched, in place
+  PointCloud near, far;
+  std::vector<std::uint8_t> is_near;
+  is_near.reserve(cloud_B->points.size());
+  for (const Point& p : cloud_B->points) {
+    const bool n = c.in_reach(crop_B, p.p);
+    is_near.push_back(n);
+    (n ? near : far).points.push_back(p);
+  }
+  std::vector<std::uint8_t> dropped(near.points.size(), 0);
+  if (c.dropout > 0.0f) {
+    for (std::uint8_t& d : dropped) d = bernoulli(rng->dropout, c.dropout);
+  }
+  PointCloud kept;
+  for (std::size_t i = 0; i < near.points.size(); ++i) {
+    if (!dropped[i]) kept.points.push_back(near.points[i]);
+  }
+  apply_noise(c.noise_sigma_m, rng->noise, &kept);
+  std::vector<Point> out;
+  std::size_t i_near = 0, i_kept = 0, i_far = 0;
+  for (const std::uint8_t n : is_near) {
+    if (!n) {
+      out.push_back(far.points[i_far++]);
+    } else if (!dropped[i_near++]) {
+      out.push_back(kept.points[i_kept++]);
+    }
+  }
+  cloud_B->points = std::move(out);
   add_outliers(c.outlier_fraction, crop_B, rng->outliers, cloud_B);
 }
 
 void FrameLagBuffer::push(std::vector<Point> frame) {
   frames_.push_back(std::move(frame));
   while (static_cast<int>(frames_.size()) > max_lag_ + 1) frames_.pop_front();
+}
+
+std::vector<Point> FrameLagBuffer::take_spare() {
+  std::vector<Point> spare;
+  if (static_cast<int>(frames_.size()) == max_lag_ + 1) {
+    spare = std::move(frames_.front());
+    frames_.pop_front();
+    spare.clear();
+  }
+  return spare;
 }
 
 const std::vector<Point>* FrameLagBuffer::get(int lag) const {

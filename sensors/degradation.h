@@ -3,6 +3,16 @@
 // switching one on or off leaves the others' draws unchanged. The paper's training values are the
 // defaults (noise 0.02 m, dropout 4%, outliers 4%, 0-1 frame lag). The same dropout operator gives
 // the test-time point-loss levels of the degradation sweep.
+//
+// The operators act on what the policy can see: the points inside the crop box and those near
+// enough to it (within 4 noise sigmas, DegradationConfig::reach_m()) for the point noise to carry
+// them in. Points farther out are left as the sensors measured them, with no draws: they can
+// never reach the tokens, and so the draws, and every degraded point, are the same whether a
+// frame was cast in full or crop-aware (which does not return those points). The outliers are a
+// fraction of each source's points inside the crop box after dropout and noise, for the same
+// reason: counting every point of a frame would give full casting (which also returns everything
+// outside the box) more outliers per cropped point than crop-aware casting; counted in the box,
+// "4% outliers" means 4 outliers per 100 points the policy sees, in either mode.
 
 #include <array>
 #include <deque>
@@ -18,7 +28,7 @@ namespace unipoint {
 struct DegradationConfig {
   float noise_sigma_m = 0.02f;     // isotropic Gaussian per point
   float dropout = 0.04f;           // probability each point is removed
-  float outlier_fraction = 0.04f;  // outliers added per source, as a fraction of its points
+  float outlier_fraction = 0.04f;  // outliers per source, a fraction of its points in the crop box
   int max_frame_lag = 1;           // per-episode lag drawn uniformly in {0, ..., max}
   bool lidar_off = false;          // whole-modality failures
   bool camera_front_off = false;
@@ -28,6 +38,15 @@ struct DegradationConfig {
   float lidar_blocked_width_deg = 0.0f;  // 0 = no blocked sector; 360 = LiDAR fully covered
 
   bool source_off(PointSource s) const;
+  // How far outside the crop box a point can be and still be noised into it: 4 sigma. Beyond
+  // this the operators leave points alone (see above); a point beyond it would enter the box with
+  // odds of 3e-5, and those it would land in are the box's outermost voxels.
+  float reach_m() const { return 4.0f * noise_sigma_m; }
+  // Whether the operators act on p_B (inside the crop box grown by reach_m()).
+  bool in_reach(const BoxB& crop_B, const Eigen::Vector3f& p_B) const {
+    return (p_B.array() >= crop_B.min_B.array() - reach_m()).all() &&
+           (p_B.array() < crop_B.max_B.array() + reach_m()).all();
+  }
 };
 
 // Reads the keys above (same names); unknown keys and out-of-range values are errors.
@@ -47,11 +66,13 @@ void remove_azimuth_sector(float center_deg, float width_deg, std::vector<Point>
 void apply_dropout(float p, RandomEngine& rng, PointCloud* cloud);
 // Adds N(0, sigma^2) to each coordinate of each point.
 void apply_noise(float sigma_m, RandomEngine& rng, PointCloud* cloud);
-// Adds round(fraction * n_s) points uniformly inside the crop box for each source s present,
-// labelled with that source (so a failed modality removes its outliers too).
+// Adds round(fraction * n_s) points uniformly inside the crop box for each source s, where n_s is
+// the number of points of s inside the crop box, labelled with that source (so a failed modality
+// removes its outliers too) and with the latest time of those n_s points.
 void add_outliers(float fraction, const BoxB& crop_B, RandomEngine& rng, PointCloud* cloud_B);
 
-// The whole chain on a fused base-frame cloud: failed modalities -> dropout -> noise -> outliers.
+// The whole chain on a fused base-frame cloud: failed modalities -> dropout -> noise -> outliers,
+// dropout and noise on the points in reach of the crop box only (see above).
 void degrade_cloud(const DegradationConfig& config, const BoxB& crop_B, DegradationStreams* rng,
                    PointCloud* cloud_B);
 
@@ -62,7 +83,8 @@ class StreamingDegrader {
  public:
   StreamingDegrader(const DegradationConfig& config, const BoxB& crop_B, DegradationStreams* rng)
       : config_(config), crop_B_(crop_B), rng_(rng) {}
-  // False when the point is removed (failed modality, dropout); else adds its noise.
+  // False when the point is removed (failed modality, dropout); else adds its noise (points out
+  // of reach of the crop box: kept as they are, with no draws).
   bool apply(Point* p);
   // The outliers for the points kept so far, in degrade_cloud()'s order.
   void outliers(std::vector<Point>* out);
@@ -81,6 +103,10 @@ class FrameLagBuffer {
   explicit FrameLagBuffer(int max_lag = 1) : max_lag_(max_lag) {}
   void reset() { frames_.clear(); }
   void push(std::vector<Point> frame);
+  // The storage of the frame that the next push() will drop, emptied (an empty vector while the
+  // buffer is not full), so that the next frame can be filled without allocating. Call it just
+  // before filling and pushing that frame: the buffer holds one frame fewer until the push.
+  std::vector<Point> take_spare();
   // The frame `lag` pushes before the newest (0 = newest); nullptr until enough have arrived.
   const std::vector<Point>* get(int lag) const;
 

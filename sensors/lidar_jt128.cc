@@ -161,18 +161,27 @@ std::vector<LidarChannel> jitter_channels(std::span<const LidarChannel> nominal,
 }
 
 std::optional<float> measure_lidar_range(const Jt128Config& config, float true_range_m,
-                                         RandomEngine& rng) {
+                                         double standard_normal_draw) {
   if (!(true_range_m >= config.range_min_m && true_range_m <= config.range_max_m)) {
     return std::nullopt;
   }
   float r = true_range_m;
   if (config.range_noise_sigma_m > 0) {
-    r += static_cast<float>(normal(rng, 0.0, config.range_noise_sigma_m));
+    r += static_cast<float>(config.range_noise_sigma_m * standard_normal_draw);
   }
   if (config.range_quantum_m > 0) {
     r = std::round(r / config.range_quantum_m) * config.range_quantum_m;
   }
   return std::max(r, config.range_min_m);
+}
+
+std::optional<float> measure_lidar_range(const Jt128Config& config, float true_range_m,
+                                         RandomEngine& rng) {
+  if (!(true_range_m >= config.range_min_m && true_range_m <= config.range_max_m)) {
+    return std::nullopt;
+  }
+  return measure_lidar_range(config, true_range_m,
+                             config.range_noise_sigma_m > 0 ? standard_normal(rng) : 0.0);
 }
 
 }  // namespace unipoint

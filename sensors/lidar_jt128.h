@@ -43,6 +43,9 @@ struct Jt128Config {
 
   int columns_per_frame() const;
   double frame_period_s() const { return 1.0 / rate_hz; }
+  // How far range noise and quantization can move a return along its ray (5 sigma plus one
+  // quantum): crop-aware casting clips rays this far beyond the region whose points matter.
+  float range_noise_reach_m() const { return 5.0f * range_noise_sigma_m + range_quantum_m; }
 };
 
 // Reads {rate_hz, range_min_m, range_max_m, range_quantum_m, range_noise_sigma_m,
@@ -75,5 +78,9 @@ std::vector<LidarChannel> jitter_channels(std::span<const LidarChannel> nominal,
 // noise and quantized to the range quantum.
 std::optional<float> measure_lidar_range(const Jt128Config& config, float true_range_m,
                                          RandomEngine& rng);
+// The same with the noise's standard-normal draw given (the sensor rig draws it per ray from a
+// key, so that a ray's noise does not depend on which other rays were cast).
+std::optional<float> measure_lidar_range(const Jt128Config& config, float true_range_m,
+                                         double standard_normal_draw);
 
 }  // namespace unipoint

@@ -63,6 +63,9 @@ void run_render(const RenderArgs& a) {
   if (o.overlays.points || o.overlays.tokens || o.camera == CameraMode::kSensor) {
     env.simulate_sensors = true;
   }
+  // videos show the whole cloud: full casting, which gives the policy the same tokens as the
+  // crop-aware casting of evaluation (engine/sensor_rig.h), so the episode is the same
+  env.sensors.crop_aware_casting = false;
   const auto shared = make_env_runner_shared(p, env);
   EnvEpisodeRunner runner(shared, 0);
   const EpisodeSpec spec = plan_episodes(p).front();

@@ -34,6 +34,7 @@ std::unique_ptr<Env> standing_env(const SensorArgs& a, TerrainTile* tile) {
   cfg.domain_randomization = false;
   cfg.obs_noise.enabled = false;
   cfg.simulate_sensors = true;
+  cfg.sensors.crop_aware_casting = false;  // the dump shows every point the sensors see
   cfg.sensors.self_occlusion = a.self_occlusion;
   DegradationConfig clean;
   clean.noise_sigma_m = clean.dropout = clean.outlier_fraction = 0.0f;

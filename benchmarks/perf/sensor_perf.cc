@@ -224,11 +224,30 @@ void BM_EnvStep(benchmark::State& state) {
   env.reset(tile, 0, Eigen::Vector3d::Zero());
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
   std::uint64_t episode = 1;
+  std::size_t steps = 0, lidar_cast = 0, lidar_pattern = 0, camera_cast = 0;
+  const auto count = [&] {
+    if (!env.sensors()) return;
+    const auto& c = env.sensors()->ray_counts();  // since the episode's reset
+    lidar_cast += c.lidar_cast;
+    lidar_pattern += c.lidar_pattern;
+    camera_cast += c.camera_cast;
+  };
   for (auto _ : state) {
-    if (env.step(zero).done()) env.reset(tile, episode++, Eigen::Vector3d::Zero());
+    ++steps;
+    if (env.step(zero).done()) {
+      count();
+      env.reset(tile, episode++, Eigen::Vector3d::Zero());
+    }
   }
+  count();
   state.SetLabel(std::string(terrain_type_name(type)));
   state.counters["control_steps_per_s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  if (env.sensors()) {
+    const double n = static_cast<double>(std::max<std::size_t>(steps, 1));
+    state.counters["lidar_rays_cast_per_step"] = static_cast<double>(lidar_cast) / n;
+    state.counters["lidar_pattern_rays_per_step"] = static_cast<double>(lidar_pattern) / n;
+    state.counters["camera_rays_cast_per_step"] = static_cast<double>(camera_cast) / n;
+  }
 }
 BENCHMARK(BM_EnvStep)->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {-1, 0, 1, 2}})->Unit(benchmark::kMicrosecond);
 

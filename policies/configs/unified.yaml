@@ -45,3 +45,6 @@ env:
     total_scale: 0.02
   sensors:
     self_occlusion: true   # the robot's own links block and drop rays (point and depth policies)
+    # LiDAR rays that cannot land in reach of the crop box are not cast (the default; the same
+    # points, tokens and depth images as full casting, bit for bit: engine/sensor_rig.h)
+    crop_aware_casting: true

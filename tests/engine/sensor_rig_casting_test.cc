@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 #include "engine/env.h"
@@ -44,6 +45,7 @@ float slab_entry(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen
 
 SensorRigConfig noise_free_rig() {
   SensorRigConfig cfg;
+  cfg.crop_aware_casting = false;  // every ray in full (the analytic checks reach beyond the box)
   cfg.jt128.range_noise_sigma_m = 0.0f;
   cfg.jt128.range_quantum_m = 0.0f;
   cfg.jt128.calibration_jitter_deg = 0.0f;
@@ -180,6 +182,151 @@ TEST(SensorRigCasting, CropAwareCastingGivesTheSameCroppedPointsWithFarFewerRays
   // the dome is pitched forward over the box: about half its rays can reach the box (the
   // others look up or far ahead), so the saving is mostly in the shortened rays
   EXPECT_GT(lidar_ratio, 1.5);
+}
+
+// The environment that training and evaluation run: the env section of
+// policies/configs/unified.yaml over the defaults (the paper's degradation, LiDAR range noise,
+// calibration jitter, stereo noise, frame lag, domain randomization, self-occlusion).
+EnvConfig recipe_env() {
+  const ConfigNode file = ConfigNode::load_file(std::filesystem::path(UNIPOINT_SOURCE_DIR) /
+                                                "policies/configs/unified.yaml");
+  EnvConfig cfg = read_env_config(*file.find("env"));
+  cfg.simulate_sensors = true;  // as for every policy that reads tokens or depth images
+  return cfg;
+}
+
+TEST(SensorRigCasting, CropAwareCastingIsTheDefaultOfTrainingAndEvaluation) {
+  EXPECT_TRUE(EnvConfig{}.sensors.crop_aware_casting);
+  EXPECT_TRUE(recipe_env().sensors.crop_aware_casting);
+  EXPECT_TRUE(recipe_env().sensors.self_occlusion);
+  const EnvConfig off = read_env_config(ConfigNode::parse("sensors:\n  crop_aware_casting: false\n", "e.yaml"));
+  EXPECT_FALSE(off.sensors.crop_aware_casting);
+}
+
+// The points the degradation acts on: those in reach of the crop box (sensors/degradation.h).
+std::vector<Point> in_reach(const PointCloud& cloud_B, const EnvConfig& cfg) {
+  std::vector<Point> out;
+  for (const Point& p : cloud_B.points) {
+    if (cfg.sensors.degradation.in_reach(cfg.sensors.pipeline.crop_B, p.p)) out.push_back(p);
+  }
+  return out;
+}
+
+// With everything the training setting switches on (noise of every kind, dropout, outliers,
+// lag, randomization, self-occlusion), crop-aware casting gives full casting's points in reach of
+// the crop box, its outliers, tokens and depth images, bit for bit, while the waist and arms swing.
+TEST(SensorRigCasting, InTheTrainingSettingCropAwareEqualsFullCastingBitForBit) {
+  SensorRig::RayCounts total{};
+  for (const auto& [type, level] : {std::pair{TerrainType::kStairs, 6}, {TerrainType::kDiscrete, 5},
+                                    {TerrainType::kBarrier, 4}}) {
+    const TerrainTile tile = tile_of(type, level);
+    EnvConfig fc = recipe_env(), ac = recipe_env();
+    fc.sensors.crop_aware_casting = false;
+    ASSERT_TRUE(ac.sensors.crop_aware_casting);
+    ASSERT_GT(ac.sensors.degradation.outlier_fraction, 0.0f);
+    ASSERT_GT(ac.sensors.jt128.range_noise_sigma_m, 0.0f);
+    Env full(robot(), fc, 3, 1);
+    Env aware(robot(), ac, 3, 1);
+    full.reset(tile, 2, Eigen::Vector3d(0.8, 0, 0));
+    aware.reset(tile, 2, Eigen::Vector3d(0.8, 0, 0));
+    const ObsFieldMask m = field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask) |
+                           field_bit(ObsField::kDepth);
+    Observation a, b;
+    a.allocate(1, m);
+    b.allocate(1, m);
+    std::size_t compared = 0, outliers = 0, far = 0;
+    for (int s = 0; s < 40; ++s) {
+      const auto ra = full.step(swinging_action(s));
+      const auto rb = aware.step(swinging_action(s));
+      const PointCloud& ca = full.sensors()->last_fused_cloud_B();
+      const PointCloud& cb = aware.sensors()->last_fused_cloud_B();
+      const auto pa = in_reach(ca, fc), pb = in_reach(cb, ac);
+      ASSERT_EQ(pa.size(), pb.size()) << terrain_type_name(type) << " step " << s;
+      for (std::size_t i = 0; i < pa.size(); ++i) {
+        ASSERT_EQ(pa[i].p, pb[i].p) << terrain_type_name(type) << " step " << s << " point " << i;
+        ASSERT_EQ(pa[i].source, pb[i].source);
+        ASSERT_EQ(pa[i].time_s, pb[i].time_s);
+      }
+      ASSERT_EQ(full.sensors()->last_outlier_count(), aware.sensors()->last_outlier_count());
+      full.write_observation(m, 0, &a);
+      aware.write_observation(m, 0, &b);
+      ASSERT_EQ(a.tokens.data, b.tokens.data) << "step " << s;
+      ASSERT_EQ(a.token_mask.data, b.token_mask.data) << "step " << s;
+      ASSERT_EQ(a.depth.data, b.depth.data) << "step " << s;
+      compared += pa.size();
+      outliers += aware.sensors()->last_outlier_count();
+      far += ca.size() - pa.size();
+      if (ra.done() || rb.done()) break;
+    }
+    std::cout << terrain_type_name(type) << ": " << compared << " points in reach equal, "
+              << outliers << " outliers, " << far << " full-casting points out of reach\n";
+    EXPECT_GT(compared, 20000u) << terrain_type_name(type);
+    EXPECT_GT(outliers, 500u);
+    EXPECT_GT(far, compared / 10) << "full casting also returned the points beyond the box";
+    const auto& cf = full.sensors()->ray_counts();
+    const auto& ca = aware.sensors()->ray_counts();
+    EXPECT_EQ(cf.lidar_cast, cf.lidar_pattern);
+    EXPECT_EQ(ca.camera_cast, cf.camera_cast) << "camera rays are all cast in both modes";
+    total.lidar_pattern += ca.lidar_pattern;
+    total.lidar_cast += ca.lidar_cast;
+  }
+  const double lidar_ratio = double(total.lidar_pattern) / double(total.lidar_cast);
+  std::cout << "training setting, swinging: LiDAR " << total.lidar_cast << " of "
+            << total.lidar_pattern << " rays cast (" << lidar_ratio << "x fewer)\n";
+  EXPECT_GT(lidar_ratio, 1.5);
+}
+
+// "4% outliers": 4 per 100 points of the source in the crop box, in either casting mode, measured
+// over many frames against the configured fraction (each frame rounds to whole outliers).
+TEST(SensorRigCasting, OutlierRateIsPerPointInTheCropBoxInBothCastingModes) {
+  double rate[2][3] = {};
+  for (const bool crop_aware : {false, true}) {
+    std::size_t in_box[3] = {}, out[3] = {};
+    int frames = 0;
+    EnvConfig cfg = recipe_env();
+    cfg.sensors.crop_aware_casting = crop_aware;
+    cfg.sensors.degradation.outlier_fraction = 0.07f;  // not the default: the rate follows the setting
+    const BoxB& crop = cfg.sensors.pipeline.crop_B;
+    for (const auto& [type, level] : {std::pair{TerrainType::kStairs, 6}, {TerrainType::kGap, 3}}) {
+      const TerrainTile tile = tile_of(type, level);
+      Env env(robot(), cfg, 9, 0);
+      env.reset(tile, 0, Eigen::Vector3d(0.5, 0, 0));
+      for (int s = 0; s < 40; ++s) {
+        const bool done = env.step(swinging_action(s)).done();
+        const auto& pts = env.sensors()->last_fused_cloud_B().points;
+        const std::size_t k = env.sensors()->last_outlier_count();
+        std::size_t frame_in[3] = {}, frame_out[3] = {};
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+          const auto src = static_cast<std::size_t>(pts[i].source);
+          ASSERT_LT(src, 3u);
+          if (i >= pts.size() - k) {
+            ASSERT_TRUE(crop.contains(pts[i].p)) << "an outlier outside the crop box";
+            ++frame_out[src];
+          } else if (crop.contains(pts[i].p)) {
+            ++frame_in[src];
+          }
+        }
+        for (std::size_t src = 0; src < 3; ++src) {
+          // per frame: the configured fraction of the in-box points, rounded
+          EXPECT_LE(std::abs(double(frame_out[src]) - cfg.sensors.degradation.outlier_fraction * double(frame_in[src])), 0.5 + 1e-3)
+              << "source " << src << " step " << s << (crop_aware ? " crop-aware" : " full");
+          in_box[src] += frame_in[src];
+          out[src] += frame_out[src];
+        }
+        ++frames;
+        if (done) break;
+      }
+    }
+    for (std::size_t src = 0; src < 3; ++src) {
+      ASSERT_GT(in_box[src], 10000u) << "source " << src;
+      rate[crop_aware][src] = double(out[src]) / double(in_box[src]);
+      std::cout << (crop_aware ? "crop-aware" : "full") << " casting, source " << src << ": "
+                << out[src] << " outliers per " << in_box[src] << " points in the box over "
+                << frames << " frames = " << rate[crop_aware][src] << "\n";
+      EXPECT_NEAR(rate[crop_aware][src], cfg.sensors.degradation.outlier_fraction, 0.001);
+    }
+  }
+  for (std::size_t src = 0; src < 3; ++src) EXPECT_NEAR(rate[0][src], rate[1][src], 0.001);
 }
 
 TEST(SensorRigCasting, WithSelfOcclusionAFailedModalityRemovesExactlyItsOwnPoints) {

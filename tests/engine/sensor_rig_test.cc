@@ -93,6 +93,7 @@ void check_sweep(double v) {
   const EmbreeScene scene(EmbreeDevice::shared(), mesh_from_blocks(wall, "wall"));
   SensorRigConfig cfg;
   cfg.cameras = false;
+  cfg.crop_aware_casting = false;  // the wall is beyond the crop box
   cfg.jt128.range_noise_sigma_m = 0.0f;
   cfg.jt128.range_quantum_m = 0.0f;
   cfg.jt128.calibration_jitter_deg = 0.0f;

@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <vector>
+
+#include "sensors/fast_normal.h"
 
 namespace unipoint {
 namespace {
@@ -154,6 +158,154 @@ TEST(Degradation, StreamingEqualsTheWholeCloudChain) {
       ASSERT_EQ(streamed[i].source, whole.points[i].source);
     }
   }
+}
+
+}  // namespace
+}  // namespace unipoint
+
+namespace unipoint {
+namespace {
+
+// Points far outside the crop box (x = 5 m, beyond the 1.3 m + reach) among those inside.
+PointCloud with_far_points(const PointCloud& near, std::size_t far_every) {
+  PointCloud c;
+  for (std::size_t i = 0; i < near.points.size(); ++i) {
+    c.points.push_back(near.points[i]);
+    if (i % far_every == 0) {
+      Point far = near.points[i];
+      far.p.x() = 5.0f + 0.01f * float(i % 7);
+      c.points.push_back(far);
+    }
+  }
+  return c;
+}
+
+// The outlier rate is per point inside the crop box: points outside it do not add outliers.
+TEST(Degradation, OutliersAreAFractionOfThePointsInTheCropBox) {
+  const BoxB crop = paper_crop_box_B();
+  PointCloud c = with_far_points(cloud_of(1000, 500, 0), 1);  // as many points outside as inside
+  ASSERT_EQ(c.size(), 3000u);
+  auto rng = make_stream(1, 0, 0, StreamPurpose::kPointOutliers);
+  add_outliers(0.04f, crop, rng, &c);
+  EXPECT_EQ(count_source(c, PointSource::kLidar), 2000u + 40u);
+  EXPECT_EQ(count_source(c, PointSource::kCameraFront), 1000u + 20u);
+  // the streaming chain counts the same way, after dropout and noise
+  DegradationConfig cfg;
+  auto streams = DegradationStreams::make(2, 0, 0);
+  StreamingDegrader d(cfg, crop, &streams);
+  std::size_t in_box = 0;
+  std::vector<Point> kept;
+  for (Point p : with_far_points(cloud_of(20000, 0, 0), 1).points) {
+    if (!d.apply(&p)) continue;
+    in_box += crop.contains(p.p);
+    kept.push_back(p);
+  }
+  const std::size_t before = kept.size();
+  d.outliers(&kept);
+  EXPECT_EQ(kept.size() - before, static_cast<std::size_t>(std::lround(0.04 * double(in_box))));
+  EXPECT_LT(in_box, 20000u) << "dropout removed some";
+}
+
+// The operators leave points out of reach of the crop box as measured and draw nothing for them:
+// the points in reach get the same dropout and noise with or without far points among them
+// (full casting returns those, crop-aware casting does not).
+TEST(Degradation, PointsOutOfReachOfTheCropBoxAreLeftAsMeasuredWithNoDraws) {
+  const BoxB crop = paper_crop_box_B();
+  DegradationConfig cfg;  // the paper's noise, dropout and outliers
+  EXPECT_FLOAT_EQ(cfg.reach_m(), 4.0f * cfg.noise_sigma_m);
+  const PointCloud near = cloud_of(3000, 1000, 1000);
+  const PointCloud mixed = with_far_points(near, 3);
+  for (int streaming = 0; streaming < 2; ++streaming) {
+    auto sa = DegradationStreams::make(7, 1, 0), sb = DegradationStreams::make(7, 1, 0);
+    PointCloud a = near, b = mixed;
+    if (streaming) {
+      for (auto [cloud, s] : {std::pair{&a, &sa}, {&b, &sb}}) {
+        StreamingDegrader d(cfg, crop, s);
+        std::vector<Point> out;
+        for (Point p : cloud->points) {
+          if (d.apply(&p)) out.push_back(p);
+        }
+        d.outliers(&out);
+        cloud->points = std::move(out);
+      }
+    } else {
+      degrade_cloud(cfg, crop, &sa, &a);
+      degrade_cloud(cfg, crop, &sb, &b);
+    }
+    std::vector<Point> b_near;
+    std::size_t far = 0;
+    for (const Point& p : b.points) {
+      if (p.p.x() >= 5.0f) {
+        ++far;
+        // exactly as measured: x = 5 + 0.01 k, y = 0, z = -0.8
+        EXPECT_EQ(p.p.y(), 0.0f);
+        EXPECT_EQ(p.p.z(), -0.8f);
+      } else {
+        b_near.push_back(p);
+      }
+    }
+    EXPECT_EQ(far, mixed.size() - near.size()) << "no far point dropped";
+    ASSERT_EQ(b_near.size(), a.points.size()) << streaming;
+    for (std::size_t i = 0; i < b_near.size(); ++i) {
+      ASSERT_EQ(b_near[i].p, a.points[i].p) << streaming << " point " << i;
+      ASSERT_EQ(b_near[i].source, a.points[i].source);
+    }
+    EXPECT_NE(a.points.front().p.y(), 0.0f) << "noise acted in reach";
+  }
+}
+
+}  // namespace
+}  // namespace unipoint
+
+namespace unipoint {
+namespace {
+
+// The sensors' ziggurat draws (seeded stream and counter-based) against the standard normal:
+// moments, the mass beyond 1, 2, 3 and 3.6 sigma (the last is in the ziggurat's tail), and a
+// histogram of 0.25-sigma bins against the normal's CDF.
+void check_standard_normal(const std::function<double()>& draw, const char* what) {
+  const int n = 2'000'000;
+  double sum = 0, sum2 = 0, sum4 = 0;
+  int beyond[4] = {};
+  const double limits[4] = {1.0, 2.0, 3.0, 3.6};
+  std::vector<int> bins(32, 0);  // [-4, 4) in 0.25 steps
+  for (int i = 0; i < n; ++i) {
+    const double x = draw();
+    sum += x;
+    sum2 += x * x;
+    sum4 += x * x * x * x;
+    for (int k = 0; k < 4; ++k) beyond[k] += std::abs(x) > limits[k];
+    const int b = static_cast<int>(std::floor((x + 4.0) / 0.25));
+    if (b >= 0 && b < 32) ++bins[static_cast<std::size_t>(b)];
+  }
+  const double mean = sum / n, var = sum2 / n - mean * mean;
+  EXPECT_NEAR(mean, 0.0, 0.003) << what;
+  EXPECT_NEAR(var, 1.0, 0.004) << what;
+  EXPECT_NEAR(sum4 / n, 3.0, 0.03) << what;  // kurtosis
+  for (int k = 0; k < 4; ++k) {
+    const double expected = std::erfc(limits[k] / std::sqrt(2.0));
+    // 5 binomial standard deviations
+    EXPECT_NEAR(double(beyond[k]) / n, expected, 5.0 * std::sqrt(expected / n)) << what << " beyond " << limits[k];
+  }
+  double chi2 = 0;
+  for (int b = 0; b < 32; ++b) {
+    const double lo = -4.0 + 0.25 * b, hi = lo + 0.25;
+    const double p = 0.5 * (std::erfc(-hi / std::sqrt(2.0)) - std::erfc(-lo / std::sqrt(2.0)));
+    const double e = p * n;
+    chi2 += (bins[static_cast<std::size_t>(b)] - e) * (bins[static_cast<std::size_t>(b)] - e) / e;
+  }
+  // 31 degrees of freedom: the 99.9th percentile is 61
+  EXPECT_LT(chi2, 61.0) << what;
+}
+
+TEST(FastNormal, ZigguratDrawsAreStandardNormal) {
+  auto rng = make_stream(3, 0, 0, StreamPurpose::kPointNoise);
+  check_standard_normal([&] { return fast_standard_normal(rng); }, "stream");
+  std::uint64_t i = 0;
+  check_standard_normal([&] { return keyed_standard_normal(draw_key(42, 7, i++)); }, "keyed");
+  // keyed draws are pure functions of the key
+  EXPECT_EQ(keyed_standard_normal(draw_key(42, 7, 5)), keyed_standard_normal(draw_key(42, 7, 5)));
+  EXPECT_NE(keyed_standard_normal(draw_key(42, 7, 5)), keyed_standard_normal(draw_key(42, 8, 5)));
 }
 
 }  // namespace
