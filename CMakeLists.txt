@@ -16,6 +16,12 @@ endif()
 option(UNIPOINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(UNIPOINT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(UNIPOINT_BUILD_PERF "Build the Google Benchmark performance suite" ON)
+# The point pipeline's portable scalar path instead of SSE2 (sensors/voxel_grid.h). The ASan
+# preset turns it on, so that CI tests both paths against the same token hashes.
+option(UNIPOINT_SCALAR_POINT_PIPELINE "Build the point pipeline without SSE2 intrinsics" OFF)
+if(UNIPOINT_SCALAR_POINT_PIPELINE)
+  add_compile_definitions(UNIPOINT_NO_SIMD=1)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(UnipointDependencies)

@@ -15,7 +15,9 @@
 #include <span>
 #include <vector>
 
-#if defined(__SSE2__)
+// UNIPOINT_NO_SIMD (CMake option UNIPOINT_SCALAR_POINT_PIPELINE) selects the scalar path on x86
+// too, so that it is built and tested (the ASan preset)
+#if defined(__SSE2__) && !defined(UNIPOINT_NO_SIMD)
 #include <emmintrin.h>
 #define UNIPOINT_VOXEL_SSE2 1
 #else

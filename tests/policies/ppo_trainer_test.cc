@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -39,10 +40,12 @@ TrainConfig tiny(int iterations, int checkpoint_every) {
   return c;
 }
 
-TrainSummary train(const TrainConfig& c, const std::filesystem::path& dir, bool resume) {
+TrainSummary train(const TrainConfig& c, const std::filesystem::path& dir, bool resume,
+                   const std::filesystem::path& init_from = {}) {
   TrainOptions o;
   o.out_dir = dir;
   o.resume = resume;
+  o.init_from = init_from;
   o.progress = false;
   return run_training(c, o);
 }
@@ -194,6 +197,54 @@ TEST(PpoTrainer, ResumeErrorsSayWhatIsWrong) {
   TrainConfig more_envs = tiny(2, 1);
   more_envs.num_envs = 16;
   EXPECT_THROW(train(more_envs, dir, true), std::runtime_error);
+}
+
+double max_abs_difference(const std::vector<float>& a, const std::vector<float>& b, std::size_t n) {
+  double d = 0;
+  for (std::size_t i = 0; i < n; ++i) d = std::max(d, std::abs(static_cast<double>(a[i]) - b[i]));
+  return d;
+}
+
+TEST(PpoTrainer, AWarmStartTakesTheWeightsAndRestartsNoiseAndCounters) {
+  const auto source = fresh_dir("warm_source"), warm = fresh_dir("warm"), cold = fresh_dir("cold");
+  train(tiny(8, 8), source, false);
+  TrainConfig c = tiny(1, 1);
+  c.seed = 99;                     // a cold start from this seed would be another network
+  c.network.init_log_std = -1.0f;  // the source's is 0
+  c.ppo.learning_rate = 1e-9;      // the update hardly moves the weights: what is left is the load
+  const TrainSummary s = train(c, warm, false, source);
+  EXPECT_EQ(s.iterations_done, 1);  // counters start over
+  EXPECT_EQ(s.env_steps, 8 * 8);
+  train(c, cold, false);
+  const std::vector<float> o_src = outputs(source / "policy.ckpt"), o_warm = outputs(warm / "policy.ckpt"),
+                           o_cold = outputs(cold / "policy.ckpt");
+  const std::size_t n_actions = 4 * kNumActions;  // outputs(): mean actions first
+  ASSERT_GT(o_src.size(), 2 * n_actions);
+  // The warm run's actions differ from the source's only through the observation normalizer,
+  // which went on counting this run's 64 samples after the source's 512; another init differs
+  // by far more.
+  const double warm_d = max_abs_difference(o_warm, o_src, n_actions);
+  const double cold_d = max_abs_difference(o_cold, o_src, n_actions);
+  std::cout << "largest action difference from the source: warm start " << warm_d << ", cold start "
+            << cold_d << "\n";
+  EXPECT_LT(warm_d, 0.2 * cold_d);
+  // the log-std restarts at the configuration's value, not the source's
+  for (std::size_t i = n_actions; i < 2 * n_actions; ++i) EXPECT_NEAR(o_warm[i], -1.0, 1e-4) << i;
+  EXPECT_NEAR(o_src[n_actions], 0.0, 0.05);
+  // a warm-started run resumes like any other
+  c.iterations = 2;
+  EXPECT_EQ(train(c, warm, true).iterations_done, 2);
+  // a source of another kind is refused with the option and the kind named
+  TrainConfig other = tiny(1, 1);
+  other.policy = NetworkKind::kHeightSampling;
+  finalize_train_config(&other);
+  try {
+    train(other, fresh_dir("warm_other"), false, source);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--init-from"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'blind'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(PpoTrainer, ADivergingRunStopsAndKeepsTheLastGoodCheckpoint) {
