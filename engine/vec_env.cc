@@ -7,7 +7,7 @@ namespace {
 
 TerrainCurriculum make_curriculum(const VecEnvConfig& c) {
   auto rng = make_stream(c.run_seed, 0, 0, StreamPurpose::kTerrain);
-  return TerrainCurriculum(c.num_envs, c.curriculum, rng);
+  return TerrainCurriculum(c.num_envs, c.curriculum, rng, c.first_env);
 }
 
 }  // namespace
@@ -20,8 +20,9 @@ VecEnv::VecEnv(std::shared_ptr<const RobotAsset> robot, std::shared_ptr<const Te
       pool_(config.threads),
       curriculum_(make_curriculum(config)) {
   if (config.num_envs < 1) throw std::invalid_argument("VecEnv: num_envs must be >= 1");
+  if (config.first_env < 0) throw std::invalid_argument("VecEnv: first_env must be >= 0");
   for (int i = 0; i < config.num_envs; ++i) {
-    envs_.push_back(std::make_unique<Env>(robot_, config.env, config.run_seed, i));
+    envs_.push_back(std::make_unique<Env>(robot_, config.env, config.run_seed, config.first_env + i));
   }
   episode_.assign(envs_.size(), 0);
   last_stats_.assign(envs_.size(), EpisodeStats{});
@@ -89,7 +90,8 @@ const VecStepResult& VecEnv::step(const std::vector<float>& actions) {
     out.distance_m = (e.state().X_WB.translation().head<2>() -
                       Eigen::Vector2d(e.terrain().meta.start.x, e.terrain().meta.start.y)).norm();
     out.commanded_distance_m = e.command().head<2>().norm() * e.state().time_s;
-    auto rng = make_stream(config_.run_seed, i, episode_[i], StreamPurpose::kTerrain);
+    auto rng = make_stream(config_.run_seed, static_cast<std::uint64_t>(config_.first_env) + i,
+                           episode_[i], StreamPurpose::kTerrain);
     curriculum_.update(static_cast<int>(i), out, rng);
     start_episode(i);
   });

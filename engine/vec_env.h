@@ -3,7 +3,9 @@
 // rewards and dones out, automatic reset of finished environments, and the paper's terrain
 // curriculum across them. Environment i walks terrain type i mod 8 (the curriculum's columns) and
 // its k-th episode draws every random number from streams keyed (run seed, i, k), so results are
-// identical for any thread count.
+// identical for any thread count. i is the global index first_env + local index: a VecEnv can be
+// one MPI rank's slice of a run's environments, and then its environments are exactly the ones
+// a single VecEnv over all of them would step (same seeds, types, initial levels).
 
 #include <memory>
 #include <vector>
@@ -19,6 +21,9 @@ struct VecEnvConfig {
   int num_envs = 16;
   int threads = 1;
   std::uint64_t run_seed = 0;
+  // Global index of environment 0 (one rank's slice of a larger set: rank r of R ranks with n
+  // environments each holds first_env = r * n); 0 for a whole set.
+  int first_env = 0;
   EnvConfig env;
   CurriculumConfig curriculum;
   ObsFieldMask fields = 0;  // what write_observations fills (the policy's and critic's inputs)

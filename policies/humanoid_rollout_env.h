@@ -13,7 +13,8 @@ namespace unipoint {
 class HumanoidRolloutEnv final : public RolloutEnv {
  public:
   // Loads config.env.robot_yaml (the DR02 model when empty) and builds the terrain grid from
-  // `grid_seed` (the run seed: every MPI rank walks the same grid with its own environment seed).
+  // `grid_seed` (the run seed: every MPI rank walks the same grid with its own slice of the run's
+  // environments, config.first_env on).
   HumanoidRolloutEnv(const VecEnvConfig& config, std::uint64_t grid_seed);
 
   int num_envs() const override { return venv_->num_envs(); }

@@ -5,6 +5,25 @@
 // Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
 // default 1) alternate: rollout, then update. With one BLAS thread the weights are the same for
 // any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
+//
+// R MPI ranks with n environments each are one run over R*n environments, split by rank: they
+// are the environments, the draws and the update of a 1-rank run with R*n environments, up to
+// the order of floating-point sums (tests/policies/mpi_train_equal.sh checks this to a tolerance).
+//  - Rank r steps the global environments r*n .. r*n+n-1 (VecEnvConfig::first_env): the same run
+//    seed on every rank, so environment i's seeds, terrain type (i mod 8), initial level and
+//    curriculum draws are the 1-rank run's environment i's.
+//  - Action noise: every rank draws the whole [R*n, 23] normal block of a step from the same
+//    stream and keeps its rows, so each environment gets the noise it gets in the 1-rank run.
+//  - Update: every rank draws the same permutation of all R*n*T samples (sample t*R*n + i, as in
+//    the 1-rank run's [T, N] layout); minibatch j is the 1-rank run's minibatch j, and each rank
+//    evaluates the loss on its own share of it (m_r of m samples, which varies by minibatch). The
+//    loss is a per-sample mean, so the 1-rank loss is sum_r (m_r/m) * loss_r: gradients are
+//    weighted by m_r/m and summed by allreduce (not averaged with weight 1/R, which equals it only
+//    when every rank holds exactly half), then clipped by norm as one gradient. The KL that drives
+//    the adaptive learning rate and the logged losses are combined with the same weights.
+//  - Advantage normalization and the observation normalizers use statistics over all ranks.
+// With one rank every one of these reduces to the plain path, bit for bit (same streams, same
+// slices, weight 1).
 
 #include <torch/torch.h>
 
@@ -89,15 +108,12 @@ void sum_over_ranks(std::vector<double>* v) {
   if (mpi::size() > 1) mpi::allreduce_sum(v->data(), v->size());
 }
 
-// Per-rank environment seed: rank 0 keeps the run seed, so a 1-rank run is the threaded run.
-std::uint64_t rank_seed(std::uint64_t seed, int rank) {
-  return rank == 0 ? seed : mix64(seed ^ (0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(rank)));
-}
-
-// Seeds of torch's generator for the draws of one iteration (sampling, minibatch order).
-std::uint64_t iteration_seed(std::uint64_t seed, int rank, int iteration, std::uint64_t purpose) {
-  return mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(rank)) ^
-               (static_cast<std::uint64_t>(iteration) << 8 | purpose));
+// Seeds of torch's generator for the draws of one iteration (sampling, minibatch order). The
+// same on every rank: each rank draws the whole run's block and keeps its share (see the top).
+// (The formula once mixed in a rank number; 0 is kept so that the streams stay the same.)
+std::uint64_t iteration_seed(std::uint64_t seed, int iteration, std::uint64_t purpose) {
+  constexpr std::uint64_t kRank = 0;
+  return mix64(mix64(mix64(seed) ^ kRank) ^ (static_cast<std::uint64_t>(iteration) << 8 | purpose));
 }
 
 // Global (all-rank) mean and M2 of one rollout batch, merged into `stats`.
@@ -161,7 +177,10 @@ class Trainer {
     VecEnvConfig vc;
     vc.num_envs = config_.num_envs;
     vc.threads = config_.threads;
-    vc.run_seed = rank_seed(config_.seed, rank_);
+    // one run seed for all ranks; rank r holds the run's environments r*n .. r*n+n-1
+    vc.run_seed = config_.seed;
+    vc.first_env = rank_ * config_.num_envs;
+    first_env_ = vc.first_env;
     vc.env = config_.env;
     vc.curriculum = config_.curriculum;
     fields_ = stored_fields(config_.policy);
@@ -255,7 +274,7 @@ class Trainer {
     const Clock::time_point t0 = Clock::now();
     double policy_s = 0;
     Rollout ro;
-    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, rank_, iteration_, 1));
+    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, iteration_, 1));
     std::vector<float> actions_flat;
     std::vector<std::uint8_t> forward_command(static_cast<std::size_t>(N), 0);
     double episodes = 0, episode_return = 0, episode_length = 0, successes = 0, falls = 0;
@@ -272,7 +291,9 @@ class Trainer {
         torch::NoGradGuard no_grad;
         const nets::ActorOutput out = net_->actor(o);
         v = net_->critic(o).squeeze(1);
-        const torch::Tensor eps = torch::randn({N, kNumActions}, gen);
+        // the run's whole block (all ranks' environments), this rank's rows of it
+        torch::Tensor eps = torch::randn({static_cast<std::int64_t>(N) * ranks_, kNumActions}, gen);
+        if (ranks_ > 1) eps = eps.slice(0, first_env_, first_env_ + N);
         a = out.mean + out.log_std.exp() * eps;
         lp = (-0.5 * eps * eps - out.log_std - kHalfLog2Pi).sum(1);
         mean = out.mean;
@@ -403,8 +424,18 @@ class Trainer {
     row.emplace_back("approx_kl", us.kl);
     row.emplace_back("clip_fraction", us.clip_fraction);
     row.emplace_back("learning_rate", learning_rate_);
-    row.emplace_back("action_std", ro.log_std.exp().mean().item<double>());
+    row.emplace_back("action_std", action_std(ro));
     return row;
+  }
+
+  // Mean action standard deviation of the rollout, over all ranks' samples (a state-dependent
+  // log-std differs by rank).
+  double action_std(const Rollout& ro) const {
+    if (ranks_ == 1) return ro.log_std.exp().mean().item<double>();
+    std::vector<double> m{ro.log_std.exp().to(torch::kFloat64).sum().item<double>(),
+                          static_cast<double>(ro.log_std.numel())};
+    sum_over_ranks(&m);
+    return m[0] / m[1];
   }
 
   static const torch::Tensor& obs_of(const Rollout& ro, ObsField f) {
@@ -413,15 +444,16 @@ class Trainer {
     throw std::logic_error("rollout holds no field " + std::string(obs_field_name(f)));
   }
 
-  // Averages the gradients over ranks (sum, then divide).
-  void allreduce_gradients() {
+  // Replaces each rank's gradient g_r (of its share's mean loss) by sum_r weight_r * g_r, with
+  // weight_r = m_r / m its share of the minibatch: the gradient of the whole minibatch's mean loss.
+  void allreduce_gradients(double weight) {
     if (ranks_ == 1) return;
     std::vector<torch::Tensor> grads;
     for (auto& p : net_->parameters())
       if (p.grad().defined()) grads.push_back(p.grad().reshape({-1}));
     torch::Tensor flat = torch::cat(grads).contiguous();
+    flat.mul_(weight);
     mpi::allreduce_sum(flat.data_ptr<float>(), static_cast<std::size_t>(flat.numel()));
-    flat.div_(static_cast<double>(ranks_));
     std::int64_t offset = 0;
     for (auto& p : net_->parameters()) {
       if (!p.grad().defined()) continue;
@@ -444,17 +476,33 @@ class Trainer {
       const double std = std::sqrt(std::max(0.0, m[2] / m[0] - mean * mean));
       advantages = (advantages - mean) / (std + 1e-8);
     }
-    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, 0, iteration_, 2));
-    const std::int64_t mb_size = B / ppo.minibatches;
+    auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, iteration_, 2));
+    // minibatches of the run's samples over all ranks (B_all = T * N_all, sample t * N_all + i)
+    const std::int64_t n_local = venv_->num_envs();
+    const std::int64_t n_all = n_local * ranks_;
+    const std::int64_t B_all = B * ranks_;
+    const std::int64_t mb_size = B_all / ppo.minibatches;
     UpdateStats s;
     int updates = 0;
     net_->train();
     for (int epoch = 0; epoch < ppo.epochs; ++epoch) {
-      const torch::Tensor perm = torch::randperm(B, gen, torch::kLong);
+      const torch::Tensor perm = torch::randperm(B_all, gen, torch::kLong);
       for (int mb = 0; mb < ppo.minibatches; ++mb) {
-        const torch::Tensor idx = perm.slice(0, mb * mb_size, (mb + 1) * mb_size);
+        torch::Tensor idx = perm.slice(0, mb * mb_size, (mb + 1) * mb_size);
+        // this rank's share of the minibatch, as local sample indices t * n_local + (i - first)
+        double weight = 1.0;
+        if (ranks_ > 1) {
+          const torch::Tensor env = idx.remainder(n_all);
+          const torch::Tensor step = idx.div(n_all, "floor");
+          const torch::Tensor mine = env.ge(first_env_).logical_and(env.lt(first_env_ + n_local));
+          idx = (step * n_local + env - first_env_).masked_select(mine);
+          weight = static_cast<double>(idx.numel()) / static_cast<double>(mb_size);
+          // a rank with no sample in this minibatch still takes part in the allreduce (with a
+          // zero-weighted loss on one sample, so that its gradients exist and are 0)
+          if (idx.numel() == 0) idx = torch::zeros({1}, torch::kLong);
+        }
         nets::TorchObs o;
-        o.batch = mb_size;
+        o.batch = idx.numel();
         for (const auto& [f, t] : ro.obs) field_of(o, f) = t.index_select(0, idx);
         const nets::ActorOutput out = net_->actor(o);
         const torch::Tensor value = net_->critic(o).squeeze(1);
@@ -471,9 +519,10 @@ class Trainer {
         batch.advantages = advantages.index_select(0, idx);
         const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
         if (ppo.schedule == LearningRateSchedule::kAdaptive) {
-          std::vector<double> k{terms.approx_kl};
+          // the KL over the whole minibatch (a per-sample mean, like the loss)
+          std::vector<double> k{weight * terms.approx_kl};
           sum_over_ranks(&k);
-          learning_rate_ = adapt_learning_rate(learning_rate_, k[0] / ranks_, ppo);
+          learning_rate_ = adapt_learning_rate(learning_rate_, k[0], ppo);
           for (auto& group : optimizer_->param_groups())
             static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
         }
@@ -485,16 +534,23 @@ class Trainer {
                                  ", value " + std::to_string(terms.value.item<double>()) + ")");
         optimizer_->zero_grad();
         terms.total.backward();
-        allreduce_gradients();
+        allreduce_gradients(weight);
         torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
         optimizer_->step();
-        s.surrogate += terms.surrogate.item<double>();
-        s.value += terms.value.item<double>();
-        s.entropy += terms.entropy.item<double>();
-        s.kl += terms.approx_kl;
-        s.clip_fraction += clip_fraction(terms.ratio, ppo);
+        // weighted by the rank's share; summed over ranks below: the whole minibatch's values
+        s.surrogate += weight * terms.surrogate.item<double>();
+        s.value += weight * terms.value.item<double>();
+        s.entropy += weight * terms.entropy.item<double>();
+        s.kl += weight * terms.approx_kl;
+        s.clip_fraction += weight * clip_fraction(terms.ratio, ppo);
         ++updates;
       }
+    }
+    if (ranks_ > 1) {
+      std::vector<double> sums{s.surrogate, s.value, s.entropy, s.kl, s.clip_fraction};
+      sum_over_ranks(&sums);
+      s.surrogate = sums[0], s.value = sums[1], s.entropy = sums[2], s.kl = sums[3];
+      s.clip_fraction = sums[4];
     }
     net_->eval();
     for (const auto& p : net_->parameters())
@@ -706,6 +762,7 @@ class Trainer {
   TrainConfig config_;
   TrainOptions options_;
   int rank_, ranks_;
+  int first_env_ = 0;  // global index of this rank's first environment
   ObsFieldMask fields_ = 0;
   int num_tokens_ = kNumTokens;
   std::unique_ptr<RolloutEnv> venv_;
@@ -731,7 +788,7 @@ TrainSummary run_training(const TrainConfig& config, const TrainOptions& options
 
 TrainSummary run_training(const TrainConfig& config, const TrainOptions& options) {
   return run_training(config, options, [](const TrainConfig& c, const VecEnvConfig& rank_config) {
-    // the grid from the run seed: every rank walks the same tiles with its own environment seed
+    // the grid from the run seed: every rank walks the same tiles with its slice of the environments
     return std::make_unique<HumanoidRolloutEnv>(rank_config, c.seed);
   });
 }

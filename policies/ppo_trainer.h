@@ -65,7 +65,10 @@ TrainSummary run_training(const TrainConfig& config, const TrainOptions& options
 class RolloutEnv;     // policies/rollout_env.h
 struct VecEnvConfig;  // engine/vec_env.h
 // Builds this rank's environments: `rank_config` holds the rank's environment count, simulation
-// threads, environment seed (the run seed on rank 0) and the observation fields the network reads.
+// threads, the run seed, the global index of the rank's first environment (first_env: rank r of
+// R holds the run's environments r*n .. r*n+n-1; an implementation keys its draws by
+// first_env + i for a 2-rank run to equal a 1-rank run with twice the environments) and the
+// observation fields the network reads.
 using RolloutEnvFactory =
     std::function<std::unique_ptr<RolloutEnv>(const TrainConfig& config, const VecEnvConfig& rank_config)>;
 // The same training on the environments `make_envs` builds (tests train a small control task).

@@ -6,8 +6,9 @@
 namespace unipoint {
 
 TerrainCurriculum::TerrainCurriculum(int num_envs, const CurriculumConfig& config,
-                                     RandomEngine& rng)
+                                     RandomEngine& rng, int first_env)
     : config_(config) {
+  if (first_env < 0) throw std::invalid_argument("curriculum: first_env must be >= 0");
   if (num_envs < 1) throw std::invalid_argument("curriculum: need at least one environment");
   if (config.num_levels < 1) throw std::invalid_argument("curriculum: num_levels must be >= 1");
   if (config.max_initial_level < 0 || config.max_initial_level >= config.num_levels) {
@@ -18,8 +19,9 @@ TerrainCurriculum::TerrainCurriculum(int num_envs, const CurriculumConfig& confi
   }
   types_.resize(num_envs);
   levels_.resize(num_envs);
+  for (int e = 0; e < first_env; ++e) (void)uniform_index(rng, config.max_initial_level + 1);
   for (int e = 0; e < num_envs; ++e) {
-    types_[e] = kAllTerrainTypes[e % kNumTerrainTypes];
+    types_[e] = kAllTerrainTypes[(first_env + e) % kNumTerrainTypes];
     levels_[e] = static_cast<int>(uniform_index(rng, config.max_initial_level + 1));
   }
 }

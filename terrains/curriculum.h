@@ -39,7 +39,12 @@ enum class CurriculumMove : std::uint8_t { kStay, kUp, kDown, kRandom };
 class TerrainCurriculum {
  public:
   // Types are assigned round robin; initial levels are drawn from `rng` in environment order.
-  TerrainCurriculum(int num_envs, const CurriculumConfig& config, RandomEngine& rng);
+  // `first_env` is the global index of environment 0 when these environments are a slice
+  // [first_env, first_env + num_envs) of a larger set (one MPI rank's share of a run): types and
+  // initial levels are then exactly those the whole set's curriculum gives that slice (the
+  // first_env draws before it are made and discarded). 0 for a whole set.
+  TerrainCurriculum(int num_envs, const CurriculumConfig& config, RandomEngine& rng,
+                    int first_env = 0);
 
   int num_envs() const { return static_cast<int>(levels_.size()); }
   int level(int env) const { return levels_.at(env); }

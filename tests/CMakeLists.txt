@@ -54,3 +54,18 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint)
     ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
     FAIL_REGULAR_EXPRESSION "FAILED")
 endif()
+
+# `mpirun -np 2 unipoint train` with n environments per rank == one process with 2n, to a
+# tolerance (checkpoint outputs via policy_ckpt_diff, first log row)
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET unipoint AND TARGET unipoint_policies)
+  add_executable(policy_ckpt_diff policies/policy_ckpt_diff_main.cc)
+  target_compile_options(policy_ckpt_diff PRIVATE ${UNIPOINT_WARNING_FLAGS})
+  target_link_libraries(policy_ckpt_diff PRIVATE unipoint_policies)
+  add_test(NAME policies.mpi_train_2_ranks_equals_1_process
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/policies/mpi_train_equal.sh
+                   $<TARGET_FILE:unipoint> ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:policy_ckpt_diff>
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_train_equal)
+  set_tests_properties(policies.mpi_train_2_ranks_equals_1_process PROPERTIES TIMEOUT 600
+    ENVIRONMENT "${UNIPOINT_MPI_TEST_ENV}"
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif()

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace unipoint {
 namespace {
 
@@ -51,6 +53,51 @@ TEST(VecEnv, OneAndTwoThreadsGiveIdenticalRollouts) {
   int dones = 0;
   for (auto d : a.dones) dones += d;
   EXPECT_GT(dones, 0) << "the test must cover automatic resets";
+}
+
+// A VecEnv over environments [2, 4) of a run (first_env = 2: one MPI rank's share) steps
+// exactly what environments 2 and 3 of the whole run's VecEnv step, given the same actions.
+TEST(VecEnv, ASliceStepsThoseEnvironmentsOfTheWholeRun) {
+  static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
+  VecEnvConfig cfg;
+  cfg.num_envs = 4;
+  cfg.run_seed = 42;
+  cfg.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+               field_bit(ObsField::kPrivileged);
+  cfg.curriculum.max_initial_level = 3;
+  VecEnv whole(robot, grid, cfg);
+  cfg.num_envs = 2;
+  cfg.first_env = 2;
+  VecEnv slice(robot, grid, cfg);
+  whole.reset_all();
+  slice.reset_all();
+  auto rng = make_stream(9, 0, 0, StreamPurpose::kGeneric);
+  std::vector<float> actions(4 * kNumActions);
+  int dones = 0;
+  for (int s = 0; s < 120; ++s) {
+    for (float& a : actions) a = static_cast<float>(normal(rng, 0.0, 1.0));
+    const std::vector<float> mine(actions.begin() + 2 * kNumActions, actions.end());
+    const VecStepResult& w = whole.step(actions);
+    const VecStepResult& r = slice.step(mine);
+    for (std::size_t i = 0; i < 2; ++i) {
+      ASSERT_EQ(r.reward[i], w.reward[i + 2]) << "step " << s << ", env " << i + 2;
+      ASSERT_EQ(r.done[i], w.done[i + 2]) << "step " << s << ", env " << i + 2;
+      dones += r.done[i];
+    }
+  }
+  Observation ow, os;
+  whole.write_observations(&ow);
+  slice.write_observations(&os);
+  const std::size_t row = ow.privileged.data.size() / 4;
+  EXPECT_TRUE(std::equal(os.privileged.data.begin(), os.privileged.data.end(),
+                         ow.privileged.data.begin() + 2 * static_cast<std::ptrdiff_t>(row)));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(slice.curriculum().type(i), whole.curriculum().type(i + 2));
+    EXPECT_EQ(slice.curriculum().level(i), whole.curriculum().level(i + 2));
+    EXPECT_EQ(slice.episodes_started(i), whole.episodes_started(i + 2));
+  }
+  EXPECT_GT(dones, 0) << "the test must cover automatic resets (and curriculum updates)";
 }
 
 TEST(VecEnv, EnvironmentsWalkTheirTerrainColumnAndResetOnDone) {

@@ -112,5 +112,24 @@ TEST(Curriculum, InitialLevelsAreDrawnFromTheStream) {
   EXPECT_THROW(ca.set_level(0, 10), std::runtime_error);
 }
 
+// One MPI rank's slice [first_env, first_env + n) of a run's environments: the same types and
+// initial levels as those environments have in one curriculum over the whole run.
+TEST(Curriculum, ASliceIsThatPartOfTheWholeSet) {
+  CurriculumConfig cfg;
+  cfg.max_initial_level = 6;
+  RandomEngine a = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+  const TerrainCurriculum whole(24, cfg, a);
+  for (int first : {0, 5, 12}) {
+    RandomEngine b = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+    const TerrainCurriculum slice(12, cfg, b, first);
+    for (int e = 0; e < 12; ++e) {
+      EXPECT_EQ(slice.type(e), whole.type(first + e)) << first << " + " << e;
+      EXPECT_EQ(slice.level(e), whole.level(first + e)) << first << " + " << e;
+    }
+  }
+  RandomEngine c = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+  EXPECT_THROW(TerrainCurriculum(4, cfg, c, -1), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace unipoint
