@@ -201,6 +201,8 @@ void write_training_card(const std::filesystem::path& dir, const TrainingCard& c
      << "| seed | " << c.seed << " |\n"
      << "| environments | " << c.num_envs << " (" << c.threads << " simulation threads per rank) |\n"
      << "| git commit | " << c.git_commit << " |\n";
+  // the steps above are this run's; a warm start's source trained before it
+  for (const std::string& source : c.initialized_from) md << "| weights initialized from | " << source << " |\n";
   if (!log.rows.empty()) {
     // the last (up to) 20 rows: one iteration sees few episode ends on small runs
     const std::size_t n = std::min<std::size_t>(20, log.rows.size());

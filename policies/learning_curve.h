@@ -22,6 +22,9 @@ struct TrainingCard {
   int num_envs = 0;  // over all ranks
   int threads = 0;
   std::string git_commit;
+  // a warm start's source (TrainOptions::init_from): "DIR (N iterations, S steps, H h)", one per
+  // generation, nearest first; empty for a run initialized from its seed
+  std::vector<std::string> initialized_from;
   std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
 };
 

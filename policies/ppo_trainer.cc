@@ -647,6 +647,14 @@ class Trainer {
       card.num_envs = config_.num_envs * ranks_;
       card.threads = config_.threads;
       card.git_commit = build_info().git_commit;
+      for (const nlohmann::json* src = &init_from_; src->is_object();
+           src = src->contains("init_from") ? &src->at("init_from") : &kNoSource) {
+        char what[160];
+        std::snprintf(what, sizeof what, " (%d iterations, %lld steps, %.2f h)", src->at("iteration").get<int>(),
+                      static_cast<long long>(src->at("env_steps").get<std::int64_t>()),
+                      src->at("wall_time_s").get<double>() / 3600.0);
+        card.initialized_from.push_back("`" + src->at("dir").get<std::string>() + "`" + what);
+      }
       for (TerrainType t : kAllTerrainTypes) card.level_histograms.push_back(venv_->curriculum().level_histogram(t));
       write_training_card(options_.out_dir, card);
     }
@@ -776,6 +784,7 @@ class Trainer {
   std::int64_t env_steps_ = 0;
   double wall_time_s_ = 0;
   nlohmann::json init_from_;  // the warm start's source run (null: initialized from the seed)
+  inline static const nlohmann::json kNoSource;  // null: ends the walk over init_from_'s chain
 };
 
 }  // namespace

@@ -231,9 +231,12 @@ TEST(PpoTrainer, AWarmStartTakesTheWeightsAndRestartsNoiseAndCounters) {
   // the log-std restarts at the configuration's value, not the source's
   for (std::size_t i = n_actions; i < 2 * n_actions; ++i) EXPECT_NEAR(o_warm[i], -1.0, 1e-4) << i;
   EXPECT_NEAR(o_src[n_actions], 0.0, 0.05);
-  // a warm-started run resumes like any other
+  // a warm-started run resumes like any other, and its card names the source
   c.iterations = 2;
   EXPECT_EQ(train(c, warm, true).iterations_done, 2);
+  const std::string card = read_file(warm / "training_card.md");
+  EXPECT_NE(card.find("| weights initialized from | `" + source.string() + "` (8 iterations, 512 steps"),
+            std::string::npos) << card;
   // a source of another kind is refused with the option and the kind named
   TrainConfig other = tiny(1, 1);
   other.policy = NetworkKind::kHeightSampling;
