@@ -100,7 +100,11 @@ SceneFrame scene_from_env(const Env& env, const OverlayOptions& overlays, const 
     PointSet s;
     s.size_px = 2.0f;
     const Eigen::Isometry3f X_WB = st.X_WB.cast<float>();
+    // the points in the policy's crop box: those outside never reach it, and which of them exist
+    // depends on the casting mode (crop-aware casting returns LiDAR points near the box only)
+    const BoxB& crop_B = env.sensors()->config().pipeline.crop_B;
     for (const Point& p : env.sensors()->last_fused_cloud_B().points) {
+      if (!crop_B.contains(p.p)) continue;
       s.p_W.push_back(X_WB * p.p);
       s.rgb.push_back(source_color(p.source));
     }

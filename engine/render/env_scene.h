@@ -16,7 +16,7 @@ class Env;
 struct Observation;
 
 struct OverlayOptions {
-  bool points = false;  // the fused LiDAR + depth points the policy was given (after degradation)
+  bool points = false;  // the fused LiDAR + depth points in the policy's crop box (after degradation)
   bool tokens = false;  // the 400 voxel tokens, coloured by attention weight when there is one
   bool arrows = false;  // command (green) and base velocity (blue)
 };
