@@ -20,7 +20,7 @@ namespace unipoint {
   X(DepthFunc) X(DepthMask) X(Disable) X(Enable) X(End) X(EndList) X(Finish) X(GenLists)       \
   X(GenTextures) X(GetError) X(GetString) X(Hint) X(LightModelfv) X(Lightfv) X(LineWidth) X(LoadIdentity)    \
   X(LoadMatrixd) X(Materialfv) X(Materialf) X(MatrixMode) X(MultMatrixd) X(NewList)            \
-  X(Normal3f) X(PointSize) X(PolygonOffset) X(PopMatrix) X(PushMatrix) X(ShadeModel)           \
+  X(Normal3f) X(PixelStorei) X(PointSize) X(PolygonOffset) X(PopMatrix) X(PushMatrix) X(ShadeModel)           \
   X(TexCoord2f) X(TexEnvi) X(TexImage2D) X(TexParameteri) X(Vertex3f) X(Viewport)              \
   X(VertexPointer) X(NormalPointer) X(ColorPointer) X(TexCoordPointer) X(EnableClientState)    \
   X(DisableClientState) X(DrawArrays)

@@ -79,6 +79,10 @@ struct SceneRenderer::Impl {
     f.BindTexture(GL_TEXTURE_2D, grid_texture);
     // mipmaps by 2x2 box filtering, so distant grid lines fade to grey instead of shimmering
     RgbImage level = unipoint::grid_texture(128);
+    // tightly packed RGB rows: with GL's default 4-byte row alignment the 2 x 2 level (6-byte
+    // rows) was read with 8-byte strides, 2 bytes past its buffer, and distant terrain showed
+    // whatever the heap held there (a same-seed video differed under load)
+    f.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int l = 0;; ++l) {
       f.TexImage2D(GL_TEXTURE_2D, l, GL_RGB, level.width, level.height, 0, GL_RGB,
                    GL_UNSIGNED_BYTE, level.rgb.data());
