@@ -693,18 +693,43 @@ class Trainer {
                                std::string(network_kind_info(config_.policy).name) + "'");
   }
 
+  // Runs `read` on the trainer state at `path`, turning what can go wrong into one error that
+  // names the file: malformed JSON, weights that do not fit (`misfit` says what), or a field's
+  // check (`prefix` names the option that was reading it).
+  template <class Read>
+  static void read_state_or_fail(const std::filesystem::path& path, const std::string& prefix,
+                                 const std::string& misfit, Read&& read) {
+    try {
+      read();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
+    } catch (const c10::Error& e) {
+      throw std::runtime_error("trainer state '" + path.string() + "': " + misfit + " (" +
+                               e.msg().substr(0, e.msg().find('\n')) + ")");
+    } catch (const std::runtime_error& e) {
+      std::string message = prefix;  // appended, not `prefix + ...`: GCC 12 misreads that as an overlap
+      message += "trainer state '" + path.string() + "': " + e.what();
+      throw std::runtime_error(message);
+    }
+  }
+
+  // The network's weights and the observation normalizers it was trained with: what a resume
+  // and a warm start both take from a state.
+  void load_network_and_normalizers(torch::serialize::InputArchive& archive, const nlohmann::json& st) {
+    stats_from_json(st.at("proprio_stats"), &proprio_stats_);
+    stats_from_json(st.at("privileged_stats"), &privileged_stats_);
+    torch::serialize::InputArchive model;
+    archive.read("model", model);
+    net_->load(model);
+  }
+
   void warm_start() {
-    const std::filesystem::path path = options_.init_from / kStateFile;
     torch::serialize::InputArchive archive;
     nlohmann::json st;
     open_state(options_.init_from, "--init-from", &archive, &st);
-    try {
+    read_state_or_fail(options_.init_from / kStateFile, "--init-from: ", "weights do not fit this network", [&] {
       check_policy_kind(st);
-      stats_from_json(st.at("proprio_stats"), &proprio_stats_);
-      stats_from_json(st.at("privileged_stats"), &privileged_stats_);
-      torch::serialize::InputArchive model;
-      archive.read("model", model);
-      net_->load(model);
+      load_network_and_normalizers(archive, st);
       net_->set_action_log_std(config_.network.init_log_std);
       init_from_ = {{"dir", options_.init_from.string()},
                     {"iteration", st.at("iteration").get<int>()},
@@ -712,22 +737,14 @@ class Trainer {
                     {"wall_time_s", st.at("wall_time_s").get<double>()}};
       // a warm start of a warm start keeps the whole lineage
       if (st.contains("init_from")) init_from_["init_from"] = st.at("init_from");
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
-    } catch (const c10::Error& e) {
-      throw std::runtime_error("trainer state '" + path.string() + "': weights do not fit this network (" +
-                               e.msg().substr(0, e.msg().find('\n')) + ")");
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error("--init-from: trainer state '" + path.string() + "': " + e.what());
-    }
+    });
   }
 
   void load_state() {
-    const std::filesystem::path path = options_.out_dir / kStateFile;
     torch::serialize::InputArchive archive;
     nlohmann::json st;
     open_state(options_.out_dir, "--resume", &archive, &st);
-    try {
+    read_state_or_fail(options_.out_dir / kStateFile, "", "weights or optimizer do not fit", [&] {
       check_policy_kind(st);
       if (st.contains("init_from")) init_from_ = st.at("init_from");
       if (st.at("ranks").get<int>() != ranks_)
@@ -743,28 +760,18 @@ class Trainer {
       // the adaptive schedule's rate is state; a fixed one is the configuration's
       if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
         learning_rate_ = st.at("learning_rate").get<double>();
-      stats_from_json(st.at("proprio_stats"), &proprio_stats_);
-      stats_from_json(st.at("privileged_stats"), &privileged_stats_);
       const nlohmann::json& mine = st.at("envs").at(static_cast<std::size_t>(rank_));
       VecEnv::ResumeState rs;
       rs.next_episode = mine.at("next_episode").get<std::vector<std::uint64_t>>();
       rs.level = mine.at("level").get<std::vector<int>>();
-      torch::serialize::InputArchive model, optim;
-      archive.read("model", model);
+      load_network_and_normalizers(archive, st);
+      torch::serialize::InputArchive optim;
       archive.read("optimizer", optim);
-      net_->load(model);
       optimizer_->load(optim);
       for (auto& group : optimizer_->param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
       venv_->restore_and_restart(rs);
-    } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error("trainer state '" + path.string() + "': malformed (" + e.what() + ")");
-    } catch (const c10::Error& e) {
-      throw std::runtime_error("trainer state '" + path.string() + "': weights or optimizer do not fit (" +
-                               e.msg().substr(0, e.msg().find('\n')) + ")");
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error("trainer state '" + path.string() + "': " + e.what());
-    }
+    });
   }
 
   TrainConfig config_;
