@@ -73,6 +73,8 @@ DepthImage form_depth_image(const D435iConfig& c, const std::vector<Eigen::Vecto
   img.depth_m.assign(n, 0.0f);
   const double f = c.fx_px();
   const double min_depth = c.min_depth_m();
+  // depth_rms_m(z) = z^2 * rms_per_z2; its tan() per pixel was 4% of a training step (perf)
+  const double rms_per_z2 = c.depth_rms_m(1.0);
 
   // true depth along the optical axis
   std::vector<double> z(n, std::numeric_limits<double>::infinity());
@@ -95,7 +97,7 @@ DepthImage form_depth_image(const D435iConfig& c, const std::vector<Eigen::Vecto
       if (u < disparity) continue;
       double depth = zi;
       if (c.noise && c.subpixel_px > 0) {
-        depth += c.depth_rms_m(zi) * fast_standard_normal(rng);
+        depth += zi * zi * rms_per_z2 * fast_standard_normal(rng);
       }
       img.depth_m[i] = static_cast<float>(depth);
     }
