@@ -86,12 +86,14 @@ void label(benchmark::State& state, std::size_t rays_per_iteration) {
                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// Embree alone: the same rays in one rtcIntersect1M call, reinitialized every iteration.
+// Embree alone: the same rays in one rtcIntersect1M call, reinitialized every iteration, in the
+// coherent stream mode that EmbreeScene::intersect uses.
 void bare(benchmark::State& state, const std::vector<Ray>& rays) {
   const Scene& s = scene_of(static_cast<int>(state.range(0)));
   std::vector<RTCRayHit> rh(rays.size());
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   for (auto _ : state) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
       RTCRayHit& r = rh[i];
