@@ -326,7 +326,11 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   }
   state_.time_s += config_.control_dt_s();
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
-    state_.feet[f].contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
+    FootState& foot = state_.feet[f];
+    foot.contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
+    // time in the current mode, counting this step (a foot standing at reset is in stance)
+    foot.contact_time_s = foot.contact ? foot.contact_time_s + config_.control_dt_s() : 0.0;
+    foot.air_time_s = foot.contact ? 0.0 : foot.air_time_s + config_.control_dt_s();
     state_.feet[f].normal_force_n = contact_force_sum_[f] / config_.substeps;
     // The foot-impact reward's a_f is the sole's mean acceleration over the control step, the
     // rate at which every reward term is evaluated. A 5 ms second difference would resolve a rigid
@@ -440,6 +444,8 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
     fi.stance = f.contact;
     fi.velocity_W = f.velocity_W;
     fi.acceleration_mps2 = f.acceleration_mps2;
+    fi.contact_time_s = f.contact_time_s;
+    fi.air_time_s = f.air_time_s;
     if (f.contact && config_.rewards.foot_sole_scan) {
       scan_sole(*tile_.embree, f.X_WF, sole_cfg, &fi.sole_deviation_m, &scan_rays_, &scan_hits_);
     }

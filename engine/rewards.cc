@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace unipoint {
 namespace {
@@ -9,7 +10,7 @@ namespace {
 constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
     "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
     "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
-    "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact"};
+    "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time"};
 
 double positive(double x) { return x > 0.0 ? x : 0.0; }
 
@@ -36,6 +37,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("sole_band_high_m", &p.sole_band_high_m);
   r.read("sole_doubling", &p.sole_doubling);
   r.read("impact_threshold_mps2", &p.impact_threshold_mps2);
+  r.read("feet_air_time_cap_s", &p.feet_air_time_cap_s);
+  r.read("feet_air_time_min_command_mps", &p.feet_air_time_min_command_mps);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
@@ -47,6 +50,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   for (double s : {p.sigma_v_mps, p.sigma_w_radps, p.sigma_g, p.sigma_h_m}) {
     if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
   }
+  if (!(p.feet_air_time_cap_s > 0)) node.fail_key("feet_air_time_cap_s", "expected a positive cap (s)");
   if (!(p.sole_band_low_m < p.sole_band_high_m)) {
     node.fail("expected sole_band_low_m < sole_band_high_m");
   }
@@ -112,6 +116,19 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   set(RewardTerm::kFootSlip, slip);
   set(RewardTerm::kFootImpact, impact);
   set(RewardTerm::kIllegalContact, in.illegal_contact_bodies);
+
+  // single stance held: the shorter of the stance foot's contact time and the swing foot's air
+  // time (with more than two feet: the shortest time in mode of any foot), capped
+  int on_ground = 0;
+  double in_mode_min_s = std::numeric_limits<double>::infinity();
+  for (const auto& f : in.feet) {
+    on_ground += f.stance;
+    in_mode_min_s = std::min(in_mode_min_s, f.stance ? f.contact_time_s : f.air_time_s);
+  }
+  const bool single_stance = on_ground == 1 && in.feet.size() >= 2;
+  const bool moving_command = in.command_speed_mps > p.feet_air_time_min_command_mps;
+  set(RewardTerm::kFeetAirTime,
+      single_stance && moving_command ? std::min(in_mode_min_s, p.feet_air_time_cap_s) : 0.0);
 
   for (int i = 0; i < kNumRewardTerms; ++i) {
     const auto k = static_cast<std::size_t>(i);

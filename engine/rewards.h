@@ -29,15 +29,21 @@ enum class RewardTerm : int {
   kFootSlip,
   kFootImpact,
   kIllegalContact,
+  // Not in the paper's table (weight 0 by default): a training aid, Isaac Lab's biped air-time
+  // form. While exactly one foot is on the ground, min(the stance foot's contact time, the swing
+  // foot's air time) capped at feet_air_time_cap_s, under a command of more than 0.1 m/s. It
+  // pays for lifting a foot and keeping it up, which a standing policy's small action noise
+  // rarely tries (policies/configs/blind_walk_stage.yaml).
+  kFeetAirTime,
 };
-inline constexpr int kNumRewardTerms = 14;
+inline constexpr int kNumRewardTerms = 15;
 // The paper's names ("lin_vel_xy", ..., "illegal_contact"), the CSV column names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
-  std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0,
-                                                1.0, -0.04, -0.02, -0.2, -0.2, -0.05, -0.5};
+  std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
+                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   double sigma_g = 1.0;
@@ -49,6 +55,8 @@ struct RewardParams {
   double sole_band_high_m = 0.02;      // above this penetrates a protrusion
   double sole_doubling = 2.0;          // factor on gaps and stepping stones
   double impact_threshold_mps2 = 60.0;
+  double feet_air_time_cap_s = 0.4;    // the air-time aid's cap (Isaac Lab's biped threshold)
+  double feet_air_time_min_command_mps = 0.1;
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -71,6 +79,8 @@ struct FootRewardInputs {
   bool stance = false;               // in contact with the terrain this step
   Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();  // m/s
   double acceleration_mps2 = 0.0;    // |a| of the foot
+  double contact_time_s = 0.0;       // since this stance began (0 in the air)
+  double air_time_s = 0.0;           // since this swing began (0 in stance)
   std::vector<double> sole_deviation_m;  // per sole ray: terrain minus sole plane; NaN = no hit
 };
 

@@ -14,6 +14,8 @@ struct FootState {
   Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();    // of the sole centre, m/s
   double acceleration_mps2 = 0.0;  // |mean a| of the sole centre over the control step, m/s^2
   bool contact = false;            // touched the terrain during the control step
+  double contact_time_s = 0.0;     // control steps in contact since this stance began, s
+  double air_time_s = 0.0;         // control steps without contact since this swing began, s
   double normal_force_n = 0.0;     // mean contact normal force over the control step
 };
 

@@ -47,7 +47,12 @@ TEST(Env, StandsStillUnderZeroActions) {
   for (const auto& f : env.state().feet) {
     EXPECT_TRUE(f.contact);
     force += f.normal_force_n;
+    // in stance since the first steps (the robot is spawned just above its feet' contact)
+    EXPECT_NEAR(f.contact_time_s, env.state().time_s, 0.1);
+    EXPECT_EQ(f.air_time_s, 0.0);
   }
+  // double stance: the air-time aid pays nothing
+  EXPECT_EQ(env.step(zero).reward.term[static_cast<int>(RewardTerm::kFeetAirTime)], 0.0);
   EXPECT_NEAR(force, robot()->model->total_mass() * 9.81, 0.1 * robot()->model->total_mass() * 9.81);
   // standing still at a zero command scores full tracking and no penalty for height
   const StepResult r = env.step(zero);

@@ -138,6 +138,43 @@ TEST(Rewards, FootSoleScanHalfOverAGapEdge) {
   EXPECT_EQ(compute_rewards(ablated, in).term[static_cast<int>(RewardTerm::kFootSoleScan)], 0.0);
 }
 
+// The training aid outside the paper's table: single stance held, the shorter time in mode.
+TEST(Rewards, FeetAirTimePaysSingleStanceUnderAMovingCommandOnly) {
+  RewardInputs in = standing();
+  in.command_speed_mps = 0.5;
+  FootRewardInputs left, right;
+  left.stance = true;
+  left.contact_time_s = 0.30;
+  right.air_time_s = 0.12;
+  in.feet = {left, right};
+  RewardParams p;
+  const auto b = compute_rewards(p, in);
+  EXPECT_DOUBLE_EQ(term(b, RewardTerm::kFeetAirTime), 0.12);  // the swing is the shorter
+  EXPECT_EQ(b.weighted[static_cast<int>(RewardTerm::kFeetAirTime)], 0.0);  // the paper's weight
+  in.feet[1].air_time_s = 0.9;
+  EXPECT_DOUBLE_EQ(term(compute_rewards(p, in), RewardTerm::kFeetAirTime), 0.30);  // the stance
+  in.feet[0].contact_time_s = 2.0;
+  EXPECT_DOUBLE_EQ(term(compute_rewards(p, in), RewardTerm::kFeetAirTime), 0.4);   // the cap
+  // double stance, double flight, and a standing command pay nothing
+  RewardInputs both = in;
+  both.feet[1].stance = true;
+  both.feet[1].contact_time_s = 1.0;
+  EXPECT_EQ(term(compute_rewards(p, both), RewardTerm::kFeetAirTime), 0.0);
+  RewardInputs flight = in;
+  flight.feet[0].stance = false;
+  flight.feet[0].air_time_s = 0.1;
+  EXPECT_EQ(term(compute_rewards(p, flight), RewardTerm::kFeetAirTime), 0.0);
+  RewardInputs still = in;
+  still.command_speed_mps = 0.05;
+  EXPECT_EQ(term(compute_rewards(p, still), RewardTerm::kFeetAirTime), 0.0);
+  // a weight from the config enters the total
+  p = read_reward_params(ConfigNode::parse("weights: {feet_air_time: 0.25}\nfeet_air_time_cap_s: 0.35\n", "r.yaml"));
+  const auto w = compute_rewards(p, in);
+  EXPECT_NEAR(w.weighted[static_cast<int>(RewardTerm::kFeetAirTime)], 0.25 * 0.35, 1e-12);
+  EXPECT_NEAR(w.total - compute_rewards(RewardParams{}, in).total, 0.25 * 0.35, 1e-12);
+  EXPECT_THROW(read_reward_params(ConfigNode::parse("feet_air_time_cap_s: 0\n", "r.yaml")), std::exception);
+}
+
 TEST(Rewards, IllegalContactAndNamesAndConfig) {
   RewardInputs in = standing();
   in.illegal_contact_bodies = 3;
