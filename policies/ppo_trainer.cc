@@ -3,9 +3,8 @@
 // ranks, checkpoints that resume exactly.
 //
 // Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
-// default 1, in the update only: the rollout's forwards run BLAS on one thread) alternate:
-// rollout, then update. With learn_threads 1 the weights are the same for any simulation thread
-// count (tests/policies/ppo_trainer_test.cc compares them).
+// default 1) alternate: rollout, then update. With one BLAS thread the weights are the same for
+// any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
 //
 // R MPI ranks with n environments each are one run over R*n environments, split by rank: they
 // are the environments, the draws and the update of a 1-rank run with R*n environments, up to
@@ -273,11 +272,6 @@ class Trainer {
     const int T = config_.ppo.steps_per_env;
     const int N = venv_->num_envs();
     const Clock::time_point t0 = Clock::now();
-    // OpenBLAS on one thread while the simulation threads run: a second BLAS worker, once woken
-    // by a forward, spins in sched_yield for its timeout (~0.1 s) and so took 13% of a training
-    // process's CPU from the simulation (perf record of a 2-core blind run, session 5). Only the
-    // update gets learn_threads, so the rollout's products no longer depend on that setting.
-    set_torch_threads(1, 1);
     double policy_s = 0;
     Rollout ro;
     auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, iteration_, 1));
@@ -365,7 +359,6 @@ class Trainer {
                                            config_.ppo.gae_lambda);
 
     const Clock::time_point l0 = Clock::now();
-    set_torch_threads(1, config_.learn_threads);
     const UpdateStats us = update(ro, adv);
     // normalization follows the data after the update, so an iteration's rollout and update
     // see the same normalization (the probability ratio starts at exactly 1)
