@@ -37,7 +37,8 @@ enum class RewardTerm : int {
   kFeetAirTime,
 };
 inline constexpr int kNumRewardTerms = 15;
-// The paper's names ("lin_vel_xy", ..., "illegal_contact"), the CSV column names of every log.
+// The paper's names ("lin_vel_xy", ..., "illegal_contact") and "feet_air_time": the CSV column
+// names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.

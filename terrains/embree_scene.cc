@@ -142,9 +142,9 @@ std::size_t detail::intersect_rtc_scene(RTCSceneTy* scene, std::span<const Ray> 
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   // Every caller hands over rays in sweep or pixel order, neighbours next to each other, and
-  // Embree's coherent stream mode then traces them as packets: a D435i frame cast 2.6x faster
-  // (stairs 899 -> 317 us, beam 583 -> 271 us), the JT128's fan no slower (perf_sensor
-  // BM_*Wrapper, session 5). Hits are the same triangles; distances agree to float rounding.
+  // Embree's coherent stream mode then traces them as packets: a D435i frame cast 2.2-2.8x
+  // faster (stairs 899 -> 317 us, beam 583 -> 271 us), the JT128's fan no slower (perf_sensor
+  // BM_*Wrapper, session 5). The analytic-hit and crop-aware = full casting tests pass as before.
   context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(16) RTCRayHit packet[kPacket];
   std::size_t where[kPacket];  // packet slot -> ray index
