@@ -328,16 +328,15 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     FootState& foot = state_.feet[f];
     foot.contact = state_.body_contact[static_cast<std::size_t>(a.foot_bodies[f])] != 0;
-    // time in the current mode, counting this step (a foot standing at reset is in stance)
+    // time in the current mode including this step, counted from the episode's first step
     foot.contact_time_s = foot.contact ? foot.contact_time_s + config_.control_dt_s() : 0.0;
     foot.air_time_s = foot.contact ? 0.0 : foot.air_time_s + config_.control_dt_s();
-    state_.feet[f].normal_force_n = contact_force_sum_[f] / config_.substeps;
+    foot.normal_force_n = contact_force_sum_[f] / config_.substeps;
     // The foot-impact reward's a_f is the sole's mean acceleration over the control step, the
     // rate at which every reward term is evaluated. A 5 ms second difference would resolve a rigid
     // landing into one substep (a foot stopping from 0.5 m/s reads 100 m/s^2, over the 60 m/s^2
     // threshold) and made impact ~70% of a flailing robot's reward in the first training run.
-    state_.feet[f].acceleration_mps2 =
-        (state_.feet[f].velocity_W - prev_sole_velocity_W_[f]).norm() / config_.control_dt_s();
+    foot.acceleration_mps2 = (foot.velocity_W - prev_sole_velocity_W_[f]).norm() / config_.control_dt_s();
   }
 
   if (rig_) rig_->end_control_step(torso_B_);
