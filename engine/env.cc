@@ -455,6 +455,7 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
   in.illegal_contact_bodies = illegal;
   const std::string& type = tile_.mesh->meta.type;
   in.sole_doubled = type == "gap" || type == "stones";
+  in.gait_phase = gait_phase(state_.time_s);
   return in;
 }
 
@@ -524,6 +525,12 @@ void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) cons
   if (fields & field_bit(ObsField::kCommand)) {
     auto r = obs->command.row(row);
     for (int k = 0; k < 3; ++k) r[static_cast<std::size_t>(k)] = static_cast<float>(command_(k));
+  }
+  if (fields & field_bit(ObsField::kGaitClock)) {
+    auto r = obs->gait_clock.row(row);
+    const double angle = 2.0 * M_PI * gait_phase(state_.time_s);
+    r[0] = static_cast<float>(std::sin(angle));
+    r[1] = static_cast<float>(std::cos(angle));
   }
   const bool need_map = fields & (field_bit(ObsField::kHeightMap) | field_bit(ObsField::kPrivileged));
   std::vector<Eigen::Vector3d> map_W;

@@ -1,6 +1,7 @@
 #include "engine/observation.h"
 
 #include <array>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -8,7 +9,8 @@ namespace unipoint {
 namespace {
 
 constexpr std::array<std::string_view, kNumObsFields> kFieldNames = {
-    "proprio_history", "command", "tokens", "token_mask", "height_map", "depth", "privileged"};
+    "proprio_history", "command",    "tokens",    "token_mask",
+    "height_map",      "depth",      "privileged", "gait_clock"};
 
 }  // namespace
 
@@ -84,6 +86,7 @@ const FloatTensor& Observation::field(ObsField f) const {
     case ObsField::kHeightMap: return height_map;
     case ObsField::kDepth: return depth;
     case ObsField::kPrivileged: return privileged;
+    case ObsField::kGaitClock: return gait_clock;
   }
   throw std::runtime_error("unknown observation field id");
 }
@@ -98,6 +101,7 @@ std::vector<std::int64_t> expected_shape(ObsField f, int batch, int num_tokens) 
     case ObsField::kHeightMap: return {b, kHeightMapNx, kHeightMapNy};
     case ObsField::kDepth: return {b, kDepthCameras, kDepthHeight, kDepthWidth};
     case ObsField::kPrivileged: return {b, kPrivilegedDim};
+    case ObsField::kGaitClock: return {b, kGaitClockDim};
   }
   throw std::runtime_error("unknown observation field id");
 }
@@ -127,6 +131,11 @@ void Observation::validate(ObsFieldMask mask, int n_tokens) const {
 
 int Observation::num_tokens() const {
   return tokens.shape.size() == 3 ? static_cast<int>(tokens.shape[1]) : 0;
+}
+
+double gait_phase(double time_s) {
+  const double cycles = time_s / kGaitPeriodS;
+  return cycles - std::floor(cycles);
 }
 
 float token_frame_encoding(int frame_slot, int frames) {

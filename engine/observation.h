@@ -32,6 +32,14 @@ inline constexpr int kDepthCameras = 2;        // front, rear
 inline constexpr int kDepthHeight = 64;        // rows
 inline constexpr int kDepthWidth = 88;         // columns
 inline constexpr float kDepthMaxRange = 3.0f;  // m; no return and beyond range read this value
+// The gait clock (not in the paper; an optional input for policies trained with a contact
+// schedule, policies/configs/blind_gait_clock.yaml): (sin, cos) of 2 pi * phase, where
+// phase = (episode time / kGaitPeriodS) mod 1 starts at 0 with every episode. Adding this field
+// left every other field as it was, so kObservationSpecVersion stayed 1.
+inline constexpr int kGaitClockDim = 2;
+inline constexpr double kGaitPeriodS = 0.8;  // one left + right stride (s)
+// phase in [0, 1) at episode time `time_s`
+double gait_phase(double time_s);
 
 // Offsets inside one proprio frame x_t (75 floats), in this order.
 struct ProprioLayout {
@@ -73,8 +81,9 @@ enum class ObsField : std::uint32_t {
   kHeightMap = 4,       // [B, 17, 11]
   kDepth = 5,           // [B, 2, 64, 88]
   kPrivileged = 6,      // [B, 282]
+  kGaitClock = 7,       // [B, 2] sin, cos of 2 pi * gait_phase(episode time)
 };
-inline constexpr int kNumObsFields = 7;
+inline constexpr int kNumObsFields = 8;
 
 // A set of fields as a bit mask (bit i = ObsField i).
 using ObsFieldMask = std::uint32_t;
@@ -115,6 +124,7 @@ struct Observation {
   FloatTensor height_map;       // [B, 17, 11] ground z - base z (m), x-major
   FloatTensor depth;            // [B, 2, 64, 88] metric depth (m), front then rear camera
   FloatTensor privileged;       // [B, 282] PrivilegedLayout (critic only)
+  FloatTensor gait_clock;       // [B, 2] sin, cos of 2 pi * gait phase
 
   FloatTensor& field(ObsField f);
   const FloatTensor& field(ObsField f) const;

@@ -10,7 +10,8 @@ namespace {
 constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
     "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
     "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
-    "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time"};
+    "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time",
+    "gait_contact"};
 
 double positive(double x) { return x > 0.0 ? x : 0.0; }
 
@@ -39,6 +40,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("impact_threshold_mps2", &p.impact_threshold_mps2);
   r.read("feet_air_time_cap_s", &p.feet_air_time_cap_s);
   r.read("feet_air_time_min_command_mps", &p.feet_air_time_min_command_mps);
+  r.read("gait_stance_fraction", &p.gait_stance_fraction);
+  r.read("gait_min_command_mps", &p.gait_min_command_mps);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
@@ -51,6 +54,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
     if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
   }
   if (!(p.feet_air_time_cap_s > 0)) node.fail_key("feet_air_time_cap_s", "expected a positive cap (s)");
+  if (!(p.gait_stance_fraction >= 0.5 && p.gait_stance_fraction < 1.0))
+    node.fail_key("gait_stance_fraction", "expected a fraction of the period in [0.5, 1)");
   if (!(p.sole_band_low_m < p.sole_band_high_m)) {
     node.fail("expected sole_band_low_m < sole_band_high_m");
   }
@@ -62,6 +67,13 @@ double sole_violation_fraction(const std::vector<double>& d, double low, double 
   int bad = 0;
   for (double x : d) bad += !(x >= low && x <= high);  // NaN (no hit) fails both comparisons
   return static_cast<double>(bad) / static_cast<double>(d.size());
+}
+
+bool gait_stance_scheduled(const RewardParams& p, int foot, double phase, double command_speed_mps) {
+  if (command_speed_mps <= p.gait_min_command_mps) return true;
+  double leg_phase = phase + 0.5 * foot;
+  leg_phase -= std::floor(leg_phase);
+  return leg_phase < p.gait_stance_fraction;
 }
 
 RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
@@ -129,6 +141,14 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   const bool moving_command = in.command_speed_mps > p.feet_air_time_min_command_mps;
   set(RewardTerm::kFeetAirTime,
       single_stance && moving_command ? std::min(in_mode_min_s, p.feet_air_time_cap_s) : 0.0);
+
+  // the two feet against the clock's schedule
+  double matching = 0.0;
+  const int scheduled_feet = static_cast<int>(std::min<std::size_t>(in.feet.size(), 2));
+  for (int f = 0; f < scheduled_feet; ++f)
+    matching += in.feet[static_cast<std::size_t>(f)].stance ==
+                gait_stance_scheduled(p, f, in.gait_phase, in.command_speed_mps);
+  set(RewardTerm::kGaitContact, scheduled_feet > 0 ? matching / scheduled_feet : 0.0);
 
   for (int i = 0; i < kNumRewardTerms; ++i) {
     const auto k = static_cast<std::size_t>(i);

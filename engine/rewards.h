@@ -35,16 +35,23 @@ enum class RewardTerm : int {
   // pays for lifting a foot and keeping it up, which a standing policy's small action noise
   // rarely tries (policies/configs/blind_walk_stage.yaml).
   kFeetAirTime,
+  // Not in the paper's table either (weight 0 by default): the contact schedule of a gait clock,
+  // as legged humanoid work with a clock input does (e.g. Unitree's rl_gym "contact" term). The
+  // fraction of the two feet whose contact matches the schedule at the gait phase: foot 0 is
+  // meant to be down while phase < gait_stance_fraction, foot 1 half a period later; under a
+  // command of at most gait_min_command_mps both are meant to be down. Trains with the clock
+  // input (network.gait_clock, policies/configs/blind_gait_clock.yaml).
+  kGaitContact,
 };
-inline constexpr int kNumRewardTerms = 15;
-// The paper's names ("lin_vel_xy", ..., "illegal_contact") and "feet_air_time": the CSV column
-// names of every log.
+inline constexpr int kNumRewardTerms = 16;
+// The paper's names ("lin_vel_xy", ..., "illegal_contact"), "feet_air_time" and "gait_contact":
+// the CSV column names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
   std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
-                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0};
+                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   double sigma_g = 1.0;
@@ -58,6 +65,8 @@ struct RewardParams {
   double impact_threshold_mps2 = 60.0;
   double feet_air_time_cap_s = 0.4;    // the air-time aid's cap (Isaac Lab's biped threshold)
   double feet_air_time_min_command_mps = 0.1;
+  double gait_stance_fraction = 0.6;   // of the period each foot is meant to be down (0.5, 1)
+  double gait_min_command_mps = 0.1;   // at or below: both feet down (standing)
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -100,7 +109,12 @@ struct RewardInputs {
   std::vector<FootRewardInputs> feet;
   int illegal_contact_bodies = 0;    // bodies of the illegal set touching anything
   bool sole_doubled = false;         // on gaps and stepping stones
+  double gait_phase = 0.0;           // gait_phase(episode time), [0, 1) (engine/observation.h)
 };
+
+// Whether foot `foot` (0 or 1) is meant to be down at `phase` under the schedule of `params`;
+// every foot is, under a command of at most gait_min_command_mps.
+bool gait_stance_scheduled(const RewardParams& params, int foot, double phase, double command_speed_mps);
 
 struct RewardBreakdown {
   std::array<double, kNumRewardTerms> term{};      // unweighted values

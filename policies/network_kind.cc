@@ -48,6 +48,11 @@ bool is_network_kind_name(std::string_view name) {
   return false;
 }
 
+ObsFieldMask actor_fields(const NetworkConfig& config) {
+  return network_kind_info(config.kind).actor_fields |
+         (config.gait_clock ? field_bit(ObsField::kGaitClock) : 0u);
+}
+
 NetworkKind network_kind_from_name(std::string_view name) {
   std::string valid;
   for (const auto& k : network_kinds()) {

@@ -45,7 +45,14 @@ struct NetworkConfig {
   NetworkKind kind = NetworkKind::kUniPoint;
   LogStdMode log_std = LogStdMode::kStateIndependent;
   float init_log_std = 0.0f;  // initial value of the state-independent log-std
+  // Also reads the gait clock (ObsField::kGaitClock, appended to the proprio input after the
+  // command): not in the paper; for policies trained with a contact schedule
+  // (the gait_contact reward term). Checkpoints record it.
+  bool gait_clock = false;
 };
+
+// What the actor of `config` reads: its kind's fields, plus the gait clock when it has one.
+ObsFieldMask actor_fields(const NetworkConfig& config);
 
 // Sizes counted from a built network (policies/networks.cc walks the module tree).
 struct NetworkStats {

@@ -18,6 +18,7 @@ struct CheckpointMeta {
   std::string network;                                 // NetworkKind name, e.g. "unipoint"
   std::uint32_t obs_spec_version = kObservationSpecVersion;
   std::string log_std_mode = "state_independent";     // or "state_dependent"
+  bool gait_clock = false;                             // the actor reads ObsField::kGaitClock
   std::int64_t steps = 0;                              // environment steps trained
   double wall_time_s = 0;                              // training wall time
   std::string machine;                                 // host name

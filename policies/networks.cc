@@ -76,6 +76,7 @@ TorchObs to_torch(const Observation& obs, ObsFieldMask fields, int num_tokens) {
   t.height_map = view(ObsField::kHeightMap);
   t.depth = view(ObsField::kDepth);
   t.privileged = view(ObsField::kPrivileged);
+  t.gait_clock = view(ObsField::kGaitClock);
   return t;
 }
 
@@ -219,22 +220,31 @@ bool uses_points(NetworkKind k) {
          k == NetworkKind::kConcat;
 }
 
-torch::Tensor proprio_input(const TorchObs& obs) {
-  return torch::cat({obs.proprio_history.reshape({obs.batch, kProprioHistory * kProprioDim}),
-                     obs.command},
-                    1);
-}
-
 constexpr std::int64_t kProprioInput = kProprioHistory * kProprioDim + kCommandDim;
 
 }  // namespace
 
+std::int64_t ActorCriticImpl::proprio_input_dim() const {
+  return kProprioInput + (config_.gait_clock ? kGaitClockDim : 0);
+}
+
+torch::Tensor ActorCriticImpl::proprio_input(const TorchObs& obs) const {
+  std::vector<torch::Tensor> parts{
+      obs.proprio_history.reshape({obs.batch, kProprioHistory * kProprioDim}), obs.command};
+  if (config_.gait_clock) {
+    if (!obs.gait_clock.defined())
+      throw std::runtime_error("this network reads the gait clock, and the observation has none");
+    parts.push_back(obs.gait_clock);
+  }
+  return torch::cat(parts, 1);
+}
+
 ActorCriticImpl::ActorCriticImpl(const NetworkConfig& config) : config_(config) {
   const NetworkKind k = config.kind;
-  const std::int64_t proprio_in = kProprioInput;
+  const std::int64_t proprio_in = proprio_input_dim();
   // identity until a trainer sets them: an untrained network acts exactly as without them
-  proprio_mean_ = register_buffer("proprio_norm_mean", torch::zeros({kProprioInput}));
-  proprio_inv_std_ = register_buffer("proprio_norm_inv_std", torch::ones({kProprioInput}));
+  proprio_mean_ = register_buffer("proprio_norm_mean", torch::zeros({proprio_in}));
+  proprio_inv_std_ = register_buffer("proprio_norm_inv_std", torch::ones({proprio_in}));
   privileged_mean_ = register_buffer("privileged_norm_mean", torch::zeros({kPrivilegedDim}));
   privileged_inv_std_ = register_buffer("privileged_norm_inv_std", torch::ones({kPrivilegedDim}));
   norm_clip_ = register_buffer("norm_clip", torch::full({1}, std::numeric_limits<float>::infinity()));
@@ -281,9 +291,7 @@ void ActorCriticImpl::set_action_log_std(float log_std) {
   log_std_.fill_(log_std);
 }
 
-ObsFieldMask ActorCriticImpl::actor_fields() const {
-  return network_kind_info(config_.kind).actor_fields;
-}
+ObsFieldMask ActorCriticImpl::actor_fields() const { return unipoint::actor_fields(config_); }
 
 int ActorCriticImpl::num_tokens() const { return network_kind_info(config_.kind).num_tokens; }
 
@@ -352,6 +360,40 @@ void ActorCriticImpl::set_normalization(const torch::Tensor& proprio_mean,
   proprio_inv_std_.copy_(1.0 / proprio_std);
   privileged_mean_.copy_(privileged_mean);
   privileged_inv_std_.copy_(1.0 / privileged_std);
+}
+
+void copy_adding_gait_clock(const ActorCriticImpl& src, ActorCriticImpl* dst) {
+  if (src.config().gait_clock || !dst->config().gait_clock || src.config().kind != dst->config().kind ||
+      src.config().log_std != dst->config().log_std)
+    throw std::runtime_error("copy_adding_gait_clock: expected the same network without and with the clock");
+  torch::NoGradGuard no_grad;
+  constexpr std::int64_t p = kProprioInput, c = kGaitClockDim;
+  const auto src_params = src.named_parameters();
+  for (auto& item : dst->named_parameters()) {
+    const torch::Tensor* from = src_params.find(item.key());
+    if (!from) throw std::runtime_error("copy_adding_gait_clock: no parameter '" + item.key() + "' in the source");
+    torch::Tensor& to = item.value();
+    if (item.key() == "proprio.l0.weight" || item.key() == "critic.l0.weight") {
+      // input columns: proprio [0, p), then the clock [p, p + c), then (critic) the privileged
+      to.zero_();
+      to.slice(1, 0, p).copy_(from->slice(1, 0, p));
+      to.slice(1, p + c).copy_(from->slice(1, p));
+    } else {
+      to.copy_(*from);
+    }
+  }
+  const auto src_buffers = src.named_buffers();
+  for (auto& item : dst->named_buffers()) {
+    const torch::Tensor* from = src_buffers.find(item.key());
+    if (!from) throw std::runtime_error("copy_adding_gait_clock: no buffer '" + item.key() + "' in the source");
+    torch::Tensor& to = item.value();
+    if (item.key() == "proprio_norm_mean" || item.key() == "proprio_norm_inv_std") {
+      to.slice(0, 0, p).copy_(from->slice(0, 0, p));
+      to.slice(0, p).fill_(item.key() == "proprio_norm_mean" ? 0.0 : std::sqrt(2.0));
+    } else {
+      to.copy_(*from);
+    }
+  }
 }
 
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed) {

@@ -50,7 +50,7 @@ void add_macs(double macs);
 // Views (no copy) of the fields in `fields`; throws naming the field if a shape is off.
 struct TorchObs {
   std::int64_t batch = 0;
-  torch::Tensor proprio_history, command, tokens, token_mask, height_map, depth, privileged;
+  torch::Tensor proprio_history, command, tokens, token_mask, height_map, depth, privileged, gait_clock;
 };
 TorchObs to_torch(const Observation& obs, ObsFieldMask fields, int num_tokens);
 
@@ -150,7 +150,9 @@ class ActorCriticImpl : public torch::nn::Module {
   ActorOutput actor(const TorchObs& obs);
   torch::Tensor critic(const TorchObs& obs);  // [B, 1]
   const NetworkConfig& config() const { return config_; }
-  // The running normalization of the proprio input [378] (history then command) and of the
+  // Width of the proprio input: 378 (history then command), 380 with the gait clock after them.
+  std::int64_t proprio_input_dim() const;
+  // The running normalization of the proprio input [378 or 380] and of the
   // privileged vector [282]: x <- clamp((x - mean) / std, -clip, clip). Identity (and no clip)
   // until a trainer sets it; stored in checkpoints as buffers. The clip matters: a component that
   // barely varies (gravity while standing) has a tiny std, and the first fall would otherwise
@@ -175,6 +177,7 @@ class ActorCriticImpl : public torch::nn::Module {
 
  private:
   torch::Tensor normalized_proprio(const TorchObs& obs) const;
+  torch::Tensor proprio_input(const TorchObs& obs) const;
 
   NetworkConfig config_;
   torch::Tensor proprio_mean_, proprio_inv_std_, privileged_mean_, privileged_inv_std_, norm_clip_;
@@ -191,6 +194,13 @@ class ActorCriticImpl : public torch::nn::Module {
   Mlp critic_{nullptr};
 };
 TORCH_MODULE(ActorCritic);
+
+// Copies every weight and buffer of `src`, a network without the gait clock, into `dst`, the
+// same network with it: the first layers of the proprio MLP and of the critic gain zero columns
+// for the clock, and the clock's normalization is mean 0, std sqrt(1/2) (sin and cos of a
+// uniform phase). `dst` then acts and values exactly as `src` did, whatever the clock reads, and
+// training can learn to use it (a warm start of a standing policy into a clocked one).
+void copy_adding_gait_clock(const ActorCriticImpl& src, ActorCriticImpl* dst);
 
 // Builds a network with weights drawn from `seed` (torch's generator, seeded).
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed);

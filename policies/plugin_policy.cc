@@ -13,7 +13,10 @@ namespace {
 
 static_assert(UNIPOINT_OBS_SPEC_VERSION == kObservationSpecVersion,
               "policy_plugin.h and engine/observation.h disagree on the spec version");
-static_assert(UNIPOINT_OBS_FIELD_COUNT == kNumObsFields);
+// ABI 1 carries fields 0..6; the gait clock (7) came later and is not offered to C plug-ins
+// (their table could not hold it without changing the struct's size)
+static_assert(UNIPOINT_OBS_FIELD_COUNT == 7 && UNIPOINT_OBS_FIELD_COUNT <= kNumObsFields);
+constexpr ObsFieldMask kAbiFields = (1u << UNIPOINT_OBS_FIELD_COUNT) - 1;
 static_assert(UNIPOINT_OBS_TOKENS == static_cast<int>(ObsField::kTokens));
 static_assert(UNIPOINT_OBS_PRIVILEGED == static_cast<int>(ObsField::kPrivileged));
 
@@ -52,7 +55,7 @@ class PluginPolicy final : public Policy {
       fail("action_dim " + std::to_string(table_->action_dim) + ", expected 23");
     if (!table_->create || !table_->act || !table_->destroy)
       fail("create, act and destroy must not be NULL");
-    if (table_->fields & ~kAllObsFields) fail("asks for unknown observation fields");
+    if (table_->fields & ~kAbiFields) fail("asks for observation fields that plug-in ABI 1 does not carry");
     inputs_.fields = table_->fields;
     if (table_->num_tokens > 0) inputs_.num_tokens = table_->num_tokens;
     plugin_name_ = table_->name ? table_->name : "unnamed";
@@ -89,7 +92,7 @@ class PluginPolicy final : public Policy {
     UnipointObservation view{};
     view.spec_version = kObservationSpecVersion;
     view.batch = obs.batch;
-    for (int i = 0; i < kNumObsFields; ++i) {
+    for (int i = 0; i < UNIPOINT_OBS_FIELD_COUNT; ++i) {
       if (!(inputs_.fields & (1u << i))) continue;
       const FloatTensor& t = obs.field(static_cast<ObsField>(i));
       view.fields[i].data = t.data.data();

@@ -64,11 +64,9 @@ double seconds_since(Clock::time_point t0) {
 constexpr const char* kStateFile = "trainer_state.pt";
 constexpr const char* kPolicyFile = "policy.ckpt";
 constexpr const char* kLogFile = "log.csv";
-constexpr int kProprioInput = kProprioHistory * kProprioDim + kCommandDim;
-
 // The fields stored per rollout step: the actor's and the critic's inputs.
-ObsFieldMask stored_fields(NetworkKind kind) {
-  return network_kind_info(kind).actor_fields | field_bit(ObsField::kProprioHistory) |
+ObsFieldMask stored_fields(const NetworkConfig& network) {
+  return actor_fields(network) | field_bit(ObsField::kProprioHistory) |
          field_bit(ObsField::kCommand) | field_bit(ObsField::kPrivileged);
 }
 
@@ -81,6 +79,7 @@ torch::Tensor& field_of(nets::TorchObs& t, ObsField f) {
     case ObsField::kHeightMap: return t.height_map;
     case ObsField::kDepth: return t.depth;
     case ObsField::kPrivileged: return t.privileged;
+    case ObsField::kGaitClock: return t.gait_clock;
   }
   throw std::logic_error("field_of: unknown field");
 }
@@ -183,7 +182,7 @@ class Trainer {
     first_env_ = vc.first_env;
     vc.env = config_.env;
     vc.curriculum = config_.curriculum;
-    fields_ = stored_fields(config_.policy);
+    fields_ = stored_fields(config_.network);
     vc.fields = fields_;
     venv_ = make_envs(config_, vc);
     if (!venv_ || venv_->num_envs() != config_.num_envs)
@@ -194,7 +193,7 @@ class Trainer {
     optimizer_ = std::make_unique<torch::optim::Adam>(
         net_->parameters(), torch::optim::AdamOptions(config_.ppo.learning_rate).betas({0.9, 0.999}));
     learning_rate_ = config_.ppo.learning_rate;
-    proprio_stats_ = RunningStats(kProprioInput);
+    proprio_stats_ = RunningStats(static_cast<std::size_t>(net_->proprio_input_dim()));
     privileged_stats_ = RunningStats(kPrivilegedDim);
     num_tokens_ = network_kind_info(config_.policy).num_tokens > 0
                       ? network_kind_info(config_.policy).num_tokens : kNumTokens;
@@ -366,8 +365,10 @@ class Trainer {
       for (const auto& [f, t] : ro.obs) {
         if (f == ObsField::kPrivileged) merge_batch_stats(&privileged_stats_, t);
       }
-      merge_batch_stats(&proprio_stats_, torch::cat({obs_of(ro, ObsField::kProprioHistory).reshape({B, -1}),
-                                                     obs_of(ro, ObsField::kCommand)}, 1));
+      std::vector<torch::Tensor> proprio{obs_of(ro, ObsField::kProprioHistory).reshape({B, -1}),
+                                         obs_of(ro, ObsField::kCommand)};
+      if (config_.network.gait_clock) proprio.push_back(obs_of(ro, ObsField::kGaitClock));
+      merge_batch_stats(&proprio_stats_, torch::cat(proprio, 1));
       apply_normalization();
     }
     const double learn_s = seconds_since(l0);
@@ -604,6 +605,7 @@ class Trainer {
       nlohmann::json state = {
           {"format", "unipoint-trainer-state-1"},
           {"policy", std::string(network_kind_info(config_.policy).name)},
+          {"gait_clock", config_.network.gait_clock},
           {"iteration", iteration_},
           {"env_steps", env_steps_},
           {"wall_time_s", wall_time_s_},
@@ -715,12 +717,35 @@ class Trainer {
 
   // The network's weights and the observation normalizers it was trained with: what a resume
   // and a warm start both take from a state.
-  void load_network_and_normalizers(torch::serialize::InputArchive& archive, const nlohmann::json& st) {
-    stats_from_json(st.at("proprio_stats"), &proprio_stats_);
+  // A warm start may add the gait clock to a network that had none (`widen`).
+  void load_network_and_normalizers(torch::serialize::InputArchive& archive, const nlohmann::json& st,
+                                    bool widen = false) {
+    const bool source_clock = st.value("gait_clock", false);  // absent: a run from before the clock
+    if (source_clock != config_.network.gait_clock && !(widen && !source_clock))
+      throw std::runtime_error(std::string("field 'gait_clock' is ") + (source_clock ? "true" : "false") +
+                               ", the configuration's network.gait_clock is " +
+                               (config_.network.gait_clock ? "true" : "false") +
+                               (widen ? " (a warm start can add the clock, not remove it)" : ""));
     stats_from_json(st.at("privileged_stats"), &privileged_stats_);
     torch::serialize::InputArchive model;
     archive.read("model", model);
-    net_->load(model);
+    if (source_clock == config_.network.gait_clock) {
+      stats_from_json(st.at("proprio_stats"), &proprio_stats_);
+      net_->load(model);
+      return;
+    }
+    NetworkConfig without = config_.network;
+    without.gait_clock = false;
+    nets::ActorCritic source = nets::make_actor_critic(without, config_.seed);
+    source->load(model);
+    nets::copy_adding_gait_clock(*source, net_);
+    // the clock's statistics as if already seen over as many samples: mean 0, variance 1/2
+    RunningStats old;
+    stats_from_json(st.at("proprio_stats"), &old);
+    std::vector<double> mean = old.mean(), m2 = old.m2();
+    mean.resize(mean.size() + kGaitClockDim, 0.0);
+    m2.resize(m2.size() + kGaitClockDim, 0.5 * old.count());
+    proprio_stats_.restore(old.count(), mean, m2);
   }
 
   void warm_start() {
@@ -729,7 +754,7 @@ class Trainer {
     open_state(options_.init_from, "--init-from", &archive, &st);
     read_state_or_fail(options_.init_from / kStateFile, "--init-from: ", "weights do not fit this network", [&] {
       check_policy_kind(st);
-      load_network_and_normalizers(archive, st);
+      load_network_and_normalizers(archive, st, /*widen=*/true);
       net_->set_action_log_std(config_.network.init_log_std);
       init_from_ = {{"dir", options_.init_from.string()},
                     {"iteration", st.at("iteration").get<int>()},

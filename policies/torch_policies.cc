@@ -43,6 +43,7 @@ std::string utc_now() {
 nlohmann::json meta_to_json(const CheckpointMeta& m) {
   return {{"format", "unipoint-checkpoint-1"}, {"network", m.network},
           {"obs_spec_version", m.obs_spec_version}, {"log_std_mode", m.log_std_mode},
+          {"gait_clock", m.gait_clock},
           {"steps", m.steps}, {"wall_time_s", m.wall_time_s}, {"machine", m.machine},
           {"seed", m.seed}, {"git_commit", m.git_commit}, {"saved_utc", m.saved_utc}};
 }
@@ -58,6 +59,8 @@ CheckpointMeta meta_from_archive(torch::serialize::InputArchive& archive, const 
     m.network = j.at("network").get<std::string>();
     m.obs_spec_version = j.at("obs_spec_version").get<std::uint32_t>();
     m.log_std_mode = j.at("log_std_mode").get<std::string>();
+    // absent in checkpoints from before the gait clock existed: those never read it
+    m.gait_clock = j.value("gait_clock", false);
     m.steps = j.at("steps").get<std::int64_t>();
     m.wall_time_s = j.at("wall_time_s").get<double>();
     m.machine = j.at("machine").get<std::string>();
@@ -191,6 +194,7 @@ NetworkPolicy::NetworkPolicy(const NetworkConfig& config, std::uint64_t seed)
   meta_.seed = seed;
   meta_.log_std_mode =
       config.log_std == LogStdMode::kStateDependent ? "state_dependent" : "state_independent";
+  meta_.gait_clock = config.gait_clock;
 }
 
 NetworkPolicy::~NetworkPolicy() = default;
@@ -199,7 +203,7 @@ std::string NetworkPolicy::name() const { return std::string(network_kind_info(c
 
 PolicyInputs NetworkPolicy::inputs() const {
   const auto& info = network_kind_info(config_.kind);
-  return {info.actor_fields, info.num_tokens > 0 ? info.num_tokens : kNumTokens};
+  return {actor_fields(config_), info.num_tokens > 0 ? info.num_tokens : kNumTokens};
 }
 
 void NetworkPolicy::reset(std::span<const int>) {}  // feed-forward: no state
@@ -214,7 +218,7 @@ PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngi
                                 ActionBatch* out) {
   const PolicyInputs in = inputs();
   try {
-    if (mode == ActMode::kMean && obs.batch == 1 && impl_->fast_applies(config_.kind)) {
+    if (mode == ActMode::kMean && obs.batch == 1 && !config_.gait_clock && impl_->fast_applies(config_.kind)) {
       obs.validate(in.fields, in.num_tokens);
       impl_->refresh_fast();
       out->actions.resize({1, kNumActions});
@@ -260,8 +264,9 @@ std::vector<float> NetworkPolicy::last_attention() const {
 }
 
 FloatTensor NetworkPolicy::value(const Observation& obs) const {
-  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) |
-                              field_bit(ObsField::kCommand) | field_bit(ObsField::kPrivileged);
+  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+                              field_bit(ObsField::kPrivileged) |
+                              (config_.gait_clock ? field_bit(ObsField::kGaitClock) : 0u);
   torch::InferenceMode guard;
   return to_float_tensor(impl_->net->critic(nets::to_torch(obs, fields, kNumTokens)).squeeze(1));
 }
@@ -276,6 +281,7 @@ void NetworkPolicy::save_checkpoint(const std::filesystem::path& path, Checkpoin
   meta.network = name();
   meta.obs_spec_version = kObservationSpecVersion;
   meta.log_std_mode = meta_.log_std_mode;
+  meta.gait_clock = meta_.gait_clock;
   if (meta.saved_utc.empty()) meta.saved_utc = utc_now();
   torch::serialize::OutputArchive archive;
   archive.write(kMetaKey, c10::IValue(meta_to_json(meta).dump()));
@@ -308,6 +314,7 @@ std::unique_ptr<NetworkPolicy> NetworkPolicy::load_checkpoint(const std::filesys
     throw std::runtime_error("checkpoint '" + p + "': holds network '" + meta.network +
                              "', expected '" + std::string(network_kind_info(*expected).name) + "'");
   config.log_std = log_std_mode_from_name(meta.log_std_mode, p);
+  config.gait_clock = meta.gait_clock;
   auto policy = std::make_unique<NetworkPolicy>(config, meta.seed);
   try {
     policy->impl_->net->load(archive);
@@ -377,7 +384,7 @@ class TorchScriptPolicy final : public Policy {
       const nets::TorchObs t = nets::to_torch(obs, inputs_.fields, inputs_.num_tokens);
       c10::Dict<std::string, at::Tensor> dict;
       const torch::Tensor* fields[] = {&t.proprio_history, &t.command, &t.tokens, &t.token_mask,
-                                       &t.height_map, &t.depth, &t.privileged};
+                                       &t.height_map, &t.depth, &t.privileged, &t.gait_clock};
       for (int i = 0; i < kNumObsFields; ++i)
         if (inputs_.fields & (1u << i))
           dict.insert(std::string(obs_field_name(static_cast<ObsField>(i))), *fields[i]);

@@ -94,6 +94,7 @@ TrainConfig read_train_config(const ConfigNode& node) {
       else m->fail("expected 'state_independent' or 'state_dependent', got '" + s + "'");
     }
     nr.read("init_log_std", &c.network.init_log_std);
+    nr.read("gait_clock", &c.network.gait_clock);
     nr.read("mean_head_init_scale", &c.mean_head_init_scale);
     nr.finish();
     if (!(c.mean_head_init_scale >= 0.0f && c.mean_head_init_scale <= 1.0f))

@@ -27,6 +27,25 @@ std::string join(const std::vector<std::string>& cells) {
   return s;
 }
 
+// For a log written before reward terms were added: where each of this build's columns sits in
+// the old header (-1: a reward term the old build did not have, whose weighted value was 0).
+// Empty when the old header is not this build's columns less some reward_* ones, in order.
+std::vector<int> reward_column_migration(const std::vector<std::string>& old_columns,
+                                         const std::vector<std::string>& columns) {
+  std::vector<int> from;
+  std::size_t next = 0;
+  for (const std::string& c : columns) {
+    if (next < old_columns.size() && old_columns[next] == c) {
+      from.push_back(static_cast<int>(next++));
+    } else if (c.rfind("reward_", 0) == 0) {
+      from.push_back(-1);
+    } else {
+      return {};
+    }
+  }
+  return next == old_columns.size() ? from : std::vector<int>{};
+}
+
 }  // namespace
 
 std::string format_log_number(double v) {
@@ -43,19 +62,33 @@ TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> co
     std::istringstream in(read_file(path_));
     std::string first;
     std::getline(in, first);
-    if (first != header)
-      throw std::runtime_error("training log '" + path_.string() +
-                               "': its header differs from this build's columns (a log of another "
-                               "version); move it away or start a new run folder");
-    std::string kept = first + "\n";
+    const std::vector<std::string> old_columns = split_csv_line(first);
+    std::vector<int> from;
+    if (first != header) {
+      from = reward_column_migration(old_columns, columns_);
+      if (from.empty())
+        throw std::runtime_error("training log '" + path_.string() +
+                                 "': its header differs from this build's columns by more than "
+                                 "added reward terms (a log of another version); move it away or "
+                                 "start a new run folder");
+    }
+    std::string kept = header + "\n";
     for (std::string line; std::getline(in, line);) {
       if (line.empty()) continue;
       const long iteration = std::strtol(line.c_str(), nullptr, 10);
+      std::vector<std::string> cells = split_csv_line(line);
       // a torn last line (crash mid-write) has fewer cells: drop it with the later rows
       if (keep_through_iteration >= 0 &&
-          (iteration > keep_through_iteration || split_csv_line(line).size() != columns_.size()))
+          (iteration > keep_through_iteration || cells.size() != old_columns.size()))
         continue;
-      kept += line + "\n";
+      if (!from.empty()) {
+        if (cells.size() != old_columns.size()) continue;  // torn: nothing to migrate
+        // the added terms did not exist in that run: their weighted value was 0
+        std::vector<std::string> migrated;
+        for (const int i : from) migrated.push_back(i < 0 ? "0" : cells[static_cast<std::size_t>(i)]);
+        cells = std::move(migrated);
+      }
+      kept += join(cells) + "\n";
     }
     write_file_atomic(path_, kept);
   } else {

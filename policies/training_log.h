@@ -31,7 +31,10 @@ using LogRow = std::vector<std::pair<std::string, double>>;
 class TrainingLog {
  public:
   // Opens `path` for appending. With `keep_through_iteration` >= 0, rows whose iteration is
-  // greater are dropped first; a header that differs from `columns` is an error naming the file.
+  // greater are dropped first. A log written before some reward_* columns existed (this build's
+  // columns less those, in order) is rewritten with them, 0 in the old rows: the terms did not
+  // exist, so their weighted value was 0. Any other header that differs from `columns` is an
+  // error naming the file.
   TrainingLog(std::filesystem::path path, std::vector<std::string> columns,
               long keep_through_iteration);
   ~TrainingLog();

@@ -61,6 +61,34 @@ TEST(Env, StandsStillUnderZeroActions) {
   EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kIllegalContact)], 0.0);
 }
 
+TEST(Env, GaitClockAndItsContactScheduleFollowEpisodeTime) {
+  const TerrainTile tile = make_tile(TerrainType::kSlope, 0);
+  Env env(robot(), quiet_config(), 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d(0.5, 0.0, 0.0));  // a moving command: the schedule steps
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+  StepResult r;
+  for (int i = 0; i < 13; ++i) r = env.step(zero);
+  const double t = 13 * env.config().control_dt_s();
+  ASSERT_NEAR(env.state().time_s, t, 1e-12);
+  Observation obs;
+  obs.allocate(1, field_bit(ObsField::kGaitClock));
+  env.write_observation(field_bit(ObsField::kGaitClock), 0, &obs);
+  const double angle = 2.0 * M_PI * (t / kGaitPeriodS - std::floor(t / kGaitPeriodS));
+  EXPECT_NEAR(obs.gait_clock.data[0], std::sin(angle), 1e-6);
+  EXPECT_NEAR(obs.gait_clock.data[1], std::cos(angle), 1e-6);
+  // phase 0.325: foot 0 is meant to be down, foot 1 (0.825) up; the standing robot has both
+  // down, so half of its feet match
+  ASSERT_TRUE(env.state().feet[0].contact && env.state().feet[1].contact);
+  EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 0.5);
+  // a new episode starts the clock at phase 0; under a standing command both feet match
+  env.reset(tile, 1, Eigen::Vector3d::Zero());
+  env.write_observation(field_bit(ObsField::kGaitClock), 0, &obs);
+  EXPECT_EQ(obs.gait_clock.data[0], 0.0f);
+  EXPECT_EQ(obs.gait_clock.data[1], 1.0f);
+  for (int i = 0; i < 10; ++i) r = env.step(zero);
+  EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 1.0);
+}
+
 TEST(Env, ScriptedCollapseTerminatesAsAFall) {
   const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
   Env env(robot(), quiet_config(), 1, 0);

@@ -175,6 +175,41 @@ TEST(Rewards, FeetAirTimePaysSingleStanceUnderAMovingCommandOnly) {
   EXPECT_THROW(read_reward_params(ConfigNode::parse("feet_air_time_cap_s: 0\n", "r.yaml")), std::exception);
 }
 
+TEST(Rewards, GaitContactCountsFeetMatchingTheClocksSchedule) {
+  RewardParams p;  // stance fraction 0.6: foot 0 down for phase < 0.6, foot 1 for phase in [0.5, 1.1)
+  EXPECT_TRUE(gait_stance_scheduled(p, 0, 0.1, 0.5));
+  EXPECT_FALSE(gait_stance_scheduled(p, 1, 0.1, 0.5));   // 0.1 + 0.5 = 0.6: not below 0.6
+  EXPECT_TRUE(gait_stance_scheduled(p, 1, 0.05, 0.5));   // 0.55
+  EXPECT_FALSE(gait_stance_scheduled(p, 0, 0.7, 0.5));
+  EXPECT_TRUE(gait_stance_scheduled(p, 1, 0.7, 0.5));    // 1.2 -> 0.2
+  EXPECT_TRUE(gait_stance_scheduled(p, 0, 0.7, 0.1));    // standing command: both down
+  EXPECT_TRUE(gait_stance_scheduled(p, 1, 0.1, 0.0));
+
+  RewardInputs in = standing();
+  in.command_speed_mps = 0.5;
+  in.gait_phase = 0.25;  // foot 0 stance, foot 1 swing (0.75)
+  FootRewardInputs down, up;
+  down.stance = true;
+  in.feet = {down, up};
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kGaitContact), 1.0);
+  in.feet = {down, down};  // double stance: foot 1 should be up
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kGaitContact), 0.5);
+  in.feet = {up, down};    // the wrong foot up
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kGaitContact), 0.0);
+  in.command_speed_mps = 0.0;  // standing: both meant to be down
+  in.feet = {down, down};
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kGaitContact), 1.0);
+  EXPECT_EQ(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kGaitContact)], 0.0);  // default weight
+  // weight and stance fraction from a config; a fraction outside [0.5, 1) is refused
+  p = read_reward_params(ConfigNode::parse("weights: {gait_contact: 0.3}\ngait_stance_fraction: 0.7\n", "r.yaml"));
+  EXPECT_TRUE(gait_stance_scheduled(p, 0, 0.65, 0.5));
+  in.command_speed_mps = 0.5;
+  in.gait_phase = 0.65;    // foot 0 (0.65 < 0.7) and foot 1 (0.15) both down
+  EXPECT_NEAR(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kGaitContact)], 0.3, 1e-12);
+  EXPECT_EQ(reward_term_name(RewardTerm::kGaitContact), "gait_contact");
+  EXPECT_THROW(read_reward_params(ConfigNode::parse("gait_stance_fraction: 0.4\n", "r.yaml")), std::exception);
+}
+
 TEST(Rewards, IllegalContactAndNamesAndConfig) {
   RewardInputs in = standing();
   in.illegal_contact_bodies = 3;

@@ -323,6 +323,60 @@ TEST_F(CheckpointTest, AnotherKindOrSpecVersionIsAClearError) {
   EXPECT_THROW(NetworkPolicy::load_checkpoint(junk), std::runtime_error);
 }
 
+TEST_F(CheckpointTest, TheGaitClockIsReadOnlyByAClockedNetworkAndSurvivesACheckpoint) {
+  NetworkConfig plain, clocked;
+  plain.kind = clocked.kind = NetworkKind::kBlind;
+  clocked.gait_clock = true;
+  NetworkPolicy without(plain, 4), with(clocked, 4);
+  EXPECT_FALSE(without.inputs().fields & field_bit(ObsField::kGaitClock));
+  EXPECT_TRUE(with.inputs().fields & field_bit(ObsField::kGaitClock));
+  EXPECT_EQ(with.module().proprio_input_dim(), without.module().proprio_input_dim() + kGaitClockDim);
+  Observation obs = random_observation(2, kNumTokens, 0, 6);
+  const std::vector<float> a = mean_actions(with, obs);
+  const std::vector<float> a_plain = mean_actions(without, obs);
+  const FloatTensor v = with.value(obs);
+  obs.gait_clock.data = {0.0f, 1.0f, 1.0f, 0.0f};  // other phases: the clocked network answers
+  EXPECT_NE(mean_actions(with, obs), a);
+  EXPECT_NE(with.value(obs).data, v.data);
+  EXPECT_EQ(mean_actions(without, obs), a_plain);   // the plain one does not read it
+  // a checkpoint records the clock and loads back the same network
+  const auto path = dir_ / "clocked.ckpt";
+  with.save_checkpoint(path, {});
+  auto loaded = NetworkPolicy::load_checkpoint(path, NetworkKind::kBlind);
+  EXPECT_TRUE(loaded->meta().gait_clock);
+  EXPECT_TRUE(loaded->config().gait_clock);
+  EXPECT_EQ(mean_actions(*loaded, obs), mean_actions(with, obs));
+}
+
+TEST(Networks, AddingTheGaitClockToATrainedNetworkKeepsWhatItComputes) {
+  NetworkConfig plain, clocked;
+  plain.kind = clocked.kind = NetworkKind::kBlind;
+  clocked.gait_clock = true;
+  NetworkPolicy source(plain, 8), widened(clocked, 9);
+  // a normalization that is not the identity, as a trained network has
+  auto& s = source.module();
+  s.set_normalization(torch::full({s.proprio_input_dim()}, 0.1), torch::full({s.proprio_input_dim()}, 2.0),
+                      torch::full({kPrivilegedDim}, -0.2), torch::full({kPrivilegedDim}, 0.5), 5.0f);
+  nets::copy_adding_gait_clock(source.module(), &widened.module());
+  Observation obs = random_observation(3, kNumTokens, 0, 10);
+  const std::vector<float> a_src = mean_actions(source, obs);
+  const FloatTensor v_src = source.value(obs);
+  for (const std::vector<float>& clock : {std::vector<float>{0, 1, 1, 0, -1, 0}, std::vector<float>{0.3f, -0.9f, 0, 0, 1, 0}}) {
+    obs.gait_clock.data = clock;
+    const std::vector<float> a = mean_actions(widened, obs);
+    const FloatTensor v = widened.value(obs);
+    ASSERT_EQ(a.size(), a_src.size());
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], a_src[i], 1e-5) << i;
+    for (std::size_t i = 0; i < v.data.size(); ++i) EXPECT_NEAR(v.data[i], v_src.data[i], 1e-4) << i;
+  }
+  // the clock's normalization is mean 0, std sqrt(1/2); the rest is the source's
+  const torch::Tensor inv_std = widened.module().proprio_norm_inv_std();
+  EXPECT_NEAR(inv_std[inv_std.size(0) - 1].item<float>(), std::sqrt(2.0f), 1e-6);
+  EXPECT_NEAR(inv_std[0].item<float>(), 0.5f, 1e-6);
+  // the other way round, or between kinds, is refused
+  EXPECT_THROW(nets::copy_adding_gait_clock(widened.module(), &source.module()), std::runtime_error);
+}
+
 TEST(Networks, SamplingIsSeededAndItsLogProbabilityMatchesTheGaussian) {
   NetworkConfig config;
   config.kind = NetworkKind::kBlind;

@@ -108,6 +108,28 @@ TEST(TrainingLog, ResumeDropsLaterRowsAndATornLine) {
   EXPECT_THROW(TrainingLog(path, cols, 3).append({{"iteration", 4}}), std::logic_error);
 }
 
+TEST(TrainingLog, ALogFromBeforeAddedRewardTermsIsMigratedOnResume) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_training_log_migration";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "log.csv";
+  write_file_atomic(path, "iteration,reward_a,episodes\n0,0.5,3\n1,0.25,4\n2,0.125,5\n");
+  // this build logs two more reward terms, one between and one after the old ones
+  const std::vector<std::string> cols{"iteration", "reward_new", "reward_a", "reward_later", "episodes"};
+  {
+    TrainingLog log(path, cols, 1);  // resumed after iteration 1
+    log.append({{"iteration", 2}, {"reward_new", 9}, {"reward_a", 8}, {"reward_later", 7}, {"episodes", 6}});
+  }
+  EXPECT_EQ(read_file(path),
+            "iteration,reward_new,reward_a,reward_later,episodes\n0,0,0.5,0,3\n1,0,0.25,0,4\n2,9,8,7,6\n");
+  // a missing column that is not a reward term, or columns in another order, are still refused
+  write_file_atomic(path, "iteration,reward_a\n0,1\n");
+  EXPECT_THROW(TrainingLog(path, cols, 0), std::runtime_error);
+  write_file_atomic(path, "iteration,episodes,reward_a\n0,1,2\n");
+  EXPECT_THROW(TrainingLog(path, {"iteration", "reward_a", "episodes"}, 0), std::runtime_error);
+  EXPECT_EQ(read_file(path), "iteration,episodes,reward_a\n0,1,2\n");  // and left as it was
+}
+
 TEST(TrainingLog, NumbersRoundTripAFloat) {
   EXPECT_EQ(format_log_number(3.0), "3");
   const float f = 0.1f;

@@ -52,15 +52,17 @@ TrainSummary train(const TrainConfig& c, const std::filesystem::path& dir, bool 
 
 // What a checkpoint's network computes on a fixed batch of 4 observations (values of the size
 // real observations have): mean actions, log-std and values, concatenated.
+// A clocked network reads a clock of (sin, cos) at 4 phases.
 std::vector<float> outputs(const std::filesystem::path& ckpt) {
   auto p = NetworkPolicy::load_checkpoint(ckpt, NetworkKind::kBlind);
   Observation obs;
   const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
-                              field_bit(ObsField::kPrivileged);
+                              field_bit(ObsField::kPrivileged) | field_bit(ObsField::kGaitClock);
   obs.allocate(4, fields);
   RandomEngine rng = make_stream(7, 0, 0, StreamPurpose::kGeneric);
   for (FloatTensor* t : {&obs.proprio_history, &obs.command, &obs.privileged})
     for (float& x : t->data) x = static_cast<float>(normal(rng, 0.0, 2.0));
+  obs.gait_clock.data = {0, 1, 1, 0, 0, -1, -1, 0};
   ActionBatch a;
   EXPECT_TRUE(p->act_mean(obs, &a).ok());
   std::vector<float> out = a.actions.data;
@@ -247,6 +249,38 @@ TEST(PpoTrainer, AWarmStartTakesTheWeightsAndRestartsNoiseAndCounters) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("--init-from"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("'blind'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PpoTrainer, AWarmStartCanAddTheGaitClockButAResumeKeepsItsOwn) {
+  const auto source = fresh_dir("clock_source"), clocked = fresh_dir("clocked");
+  train(tiny(4, 4), source, false);
+  TrainConfig c = tiny(1, 1);
+  c.network.gait_clock = true;
+  c.network.init_log_std = 0.0f;  // the source's: only the normalizer and the update differ
+  c.ppo.learning_rate = 1e-9;
+  train(c, clocked, false, source);
+  EXPECT_TRUE(NetworkPolicy::load_checkpoint(clocked / "policy.ckpt", NetworkKind::kBlind)->meta().gait_clock);
+  // it acts as the source did (the clock's columns start at zero) up to the normalizer's
+  // 64 new samples; a cold clocked network differs by far more
+  const auto cold = fresh_dir("clocked_cold");
+  train(c, cold, false);
+  const std::size_t n_actions = 4 * kNumActions;
+  const std::vector<float> o_src = outputs(source / "policy.ckpt");
+  const double warm_d = max_abs_difference(outputs(clocked / "policy.ckpt"), o_src, n_actions);
+  const double cold_d = max_abs_difference(outputs(cold / "policy.ckpt"), o_src, n_actions);
+  EXPECT_LT(warm_d, 0.2 * cold_d) << warm_d << " vs " << cold_d;
+  // the clocked run resumes; resuming it without the clock, or warm-starting a plain network
+  // from it, is refused naming the field
+  c.iterations = 2;
+  EXPECT_EQ(train(c, clocked, true).iterations_done, 2);
+  for (bool resume : {true, false}) {
+    try {
+      train(tiny(3, 1), resume ? clocked : fresh_dir("unclocked"), resume, resume ? std::filesystem::path() : clocked);
+      FAIL() << "expected an error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("gait_clock"), std::string::npos) << e.what();
+    }
   }
 }
 

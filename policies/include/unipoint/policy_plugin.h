@@ -36,6 +36,8 @@ enum {
   UNIPOINT_OBS_HEIGHT_MAP = 4,      /* [B, 17, 11] */
   UNIPOINT_OBS_DEPTH = 5,           /* [B, 2, 64, 88] */
   UNIPOINT_OBS_PRIVILEGED = 6,      /* [B, 282] */
+  /* The host's gait clock (field 7, docs/observation.md) came after ABI 1 and is not carried:
+   * its fields[] array has room for these seven. A process plug-in may ask for it. */
   UNIPOINT_OBS_FIELD_COUNT = 7
 };
 
