@@ -62,6 +62,19 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
     q_min_(i) = j.lower;
     q_max_(i) = j.upper;
   }
+  // the sagittal leg joints of the swing reference, by the names of robots/dr02/robot.yaml
+  for (const char* name : {"left_hip_pitch_joint", "left_knee_joint", "left_ankle_pitch_joint",
+                           "right_hip_pitch_joint", "right_knee_joint", "right_ankle_pitch_joint"}) {
+    for (int i = 0; i < robot_->num_actions(); ++i)
+      if (m.dof_joint(robot_->driven_dofs[static_cast<std::size_t>(i)]).name == name) leg_pitch_actions_.push_back(i);
+  }
+  if (leg_pitch_actions_.size() != 6) {
+    if (config_.rewards.weight[static_cast<std::size_t>(RewardTerm::kGaitJointReference)] != 0.0)
+      throw std::runtime_error(robot_->config.source.string() +
+                               ": rewards.weights.gait_joint_reference needs driven joints named "
+                               "{left,right}_{hip_pitch,knee,ankle_pitch}_joint");
+    leg_pitch_actions_.clear();
+  }
   if (config_.simulate_sensors) {
     const auto link_of = [&](const std::string& name) {
       const auto& frames = robot_->config.sensor_frames;
@@ -456,6 +469,14 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
   const std::string& type = tile_.mesh->meta.type;
   in.sole_doubled = type == "gap" || type == "stones";
   in.gait_phase = gait_phase(state_.time_s);
+  if (!leg_pitch_actions_.empty()) {
+    in.leg_pitch_q_rel.resize(static_cast<Eigen::Index>(leg_pitch_actions_.size()));
+    for (std::size_t k = 0; k < leg_pitch_actions_.size(); ++k) {
+      const int i = leg_pitch_actions_[k];
+      in.leg_pitch_q_rel(static_cast<Eigen::Index>(k)) =
+          state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
+    }
+  }
   return in;
 }
 

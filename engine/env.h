@@ -116,6 +116,9 @@ class Env {
   std::vector<Eigen::Vector3d> prev_sole_velocity_W_;  // at the end of the previous control step
   std::vector<Eigen::Vector3d> prev_sole_W_;  // sole positions before the substep (scratch)
   Eigen::VectorXd q_min_, q_max_;             // driven joints' position limits (rad)
+  // action indices of the left then right hip pitch, knee, ankle pitch (gait_joint_reference);
+  // empty when the robot lacks one of them
+  std::vector<int> leg_pitch_actions_;
   std::vector<double> contact_force_sum_;
   Eigen::VectorXd last_unclipped_tau_;
   Eigen::VectorXd action_, prev_action_, prev_prev_action_;

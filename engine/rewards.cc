@@ -11,7 +11,7 @@ constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
     "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
     "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
     "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time",
-    "gait_contact"};
+    "gait_contact",    "gait_joint_reference"};
 
 double positive(double x) { return x > 0.0 ? x : 0.0; }
 
@@ -42,6 +42,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("feet_air_time_min_command_mps", &p.feet_air_time_min_command_mps);
   r.read("gait_stance_fraction", &p.gait_stance_fraction);
   r.read("gait_min_command_mps", &p.gait_min_command_mps);
+  r.read("gait_knee_amplitude_rad", &p.gait_knee_amplitude_rad);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
@@ -74,6 +75,17 @@ bool gait_stance_scheduled(const RewardParams& p, int foot, double phase, double
   double leg_phase = phase + 0.5 * foot;
   leg_phase -= std::floor(leg_phase);
   return leg_phase < p.gait_stance_fraction;
+}
+
+Eigen::Vector3d gait_swing_reference(const RewardParams& p, int leg, double phase, double command_speed_mps) {
+  if (command_speed_mps <= p.gait_min_command_mps) return Eigen::Vector3d::Zero();
+  double leg_phase = phase + 0.5 * leg;
+  leg_phase -= std::floor(leg_phase);
+  if (leg_phase < p.gait_stance_fraction) return Eigen::Vector3d::Zero();
+  const double progress = (leg_phase - p.gait_stance_fraction) / (1.0 - p.gait_stance_fraction);
+  const double knee = p.gait_knee_amplitude_rad * std::sin(M_PI * progress);
+  // thigh forward by knee/2 and the shank back by knee/2 from it: the ankle's -knee/2 levels the sole
+  return Eigen::Vector3d(-0.5 * knee, knee, -0.5 * knee);
 }
 
 RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
@@ -149,6 +161,13 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
     matching += in.feet[static_cast<std::size_t>(f)].stance ==
                 gait_stance_scheduled(p, f, in.gait_phase, in.command_speed_mps);
   set(RewardTerm::kGaitContact, scheduled_feet > 0 ? matching / scheduled_feet : 0.0);
+  if (in.leg_pitch_q_rel.size() == 6) {
+    double error2 = 0.0;
+    for (int leg = 0; leg < 2; ++leg)
+      error2 += (in.leg_pitch_q_rel.segment<3>(3 * leg) -
+                 gait_swing_reference(p, leg, in.gait_phase, in.command_speed_mps)).squaredNorm();
+    set(RewardTerm::kGaitJointReference, std::exp(-2.0 * std::sqrt(error2)));
+  }
 
   for (int i = 0; i < kNumRewardTerms; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -42,16 +42,25 @@ enum class RewardTerm : int {
   // command of at most gait_min_command_mps both are meant to be down. Trains with the clock
   // input (network.gait_clock, policies/configs/blind_gait_clock.yaml).
   kGaitContact,
+  // Not in the paper's table (weight 0 by default): the leg joints against a swing reference of
+  // the same clock, Humanoid-Gym's (Gu et al., 2024) form exp(-2 |q - q_ref|) over the hip
+  // pitch, knee and ankle pitch of both legs (q relative to the default stance). In a leg's swing
+  // (the part of the period gait_contact wants its foot up) the reference bends the knee by
+  // gait_knee_amplitude_rad x sin(pi x swing progress), and the hip and ankle pitch by minus half
+  // that, which keeps the sole level; otherwise, and under a standing command, it is the
+  // default stance. Unlike gait_contact it pays for the first degree of knee bend, before a foot
+  // is off the ground.
+  kGaitJointReference,
 };
-inline constexpr int kNumRewardTerms = 16;
-// The paper's names ("lin_vel_xy", ..., "illegal_contact"), "feet_air_time" and "gait_contact":
-// the CSV column names of every log.
+inline constexpr int kNumRewardTerms = 17;
+// The paper's names ("lin_vel_xy", ..., "illegal_contact"), then "feet_air_time",
+// "gait_contact" and "gait_joint_reference": the CSV column names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
   std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
-                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0};
+                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   double sigma_g = 1.0;
@@ -67,6 +76,7 @@ struct RewardParams {
   double feet_air_time_min_command_mps = 0.1;
   double gait_stance_fraction = 0.6;   // of the period each foot is meant to be down (0.5, 1)
   double gait_min_command_mps = 0.1;   // at or below: both feet down (standing)
+  double gait_knee_amplitude_rad = 0.5;  // the swing reference's knee bend at mid-swing
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -110,7 +120,14 @@ struct RewardInputs {
   int illegal_contact_bodies = 0;    // bodies of the illegal set touching anything
   bool sole_doubled = false;         // on gaps and stepping stones
   double gait_phase = 0.0;           // gait_phase(episode time), [0, 1) (engine/observation.h)
+  // hip pitch, knee, ankle pitch of the left then the right leg, minus the default stance (rad);
+  // empty when the robot has no joints of those names (the reference term is then 0)
+  Eigen::VectorXd leg_pitch_q_rel;
 };
+
+// The swing reference of gait_joint_reference: (hip pitch, knee, ankle pitch) offsets from the
+// default stance for leg `leg` (0 left, 1 right) at `phase`.
+Eigen::Vector3d gait_swing_reference(const RewardParams& params, int leg, double phase, double command_speed_mps);
 
 // Whether foot `foot` (0 or 1) is meant to be down at `phase` under the schedule of `params`;
 // every foot is, under a command of at most gait_min_command_mps.

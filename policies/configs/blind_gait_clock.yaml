@@ -13,6 +13,12 @@
 #    noise rarely makes happen. The schedule pays for every step in which the scheduled foot is
 #    off the ground: a standing robot matches 60% of it, a stepping one 100%, at 0.8 x 0.4 = 0.32
 #    per step, about what walking adds to lin_vel_xy at a 0.5 m/s command.
+# 6. gait_joint_reference at 0.6: the hip pitch, knee and ankle pitch of both legs against a
+#    swing reference of the same clock (Humanoid-Gym's form, exp(-2 |q - q_ref|); the knee bends
+#    by up to 0.5 rad in its leg's swing, the hip and ankle by half that the other way). Why:
+#    gait_contact alone (this file's first run, 150 iterations, 0.9 M steps from session 5's
+#    stage 3b) stayed at what standing scores (0.48 weighted against 0.48 at the start): it pays
+#    only once a foot is off the ground. The reference pays for the first degree of knee bend.
 # A warm start from a run without the clock adds it with zero weights (nets::copy_adding_gait_clock),
 # so the first iteration acts as the source did.
 num_envs: 256
@@ -45,6 +51,7 @@ env:
       action_smooth: -0.005
       feet_air_time: 0.5
       gait_contact: 0.8
+      gait_joint_reference: 0.6
   sensors:
     self_occlusion: true
     crop_aware_casting: true

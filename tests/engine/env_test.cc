@@ -80,6 +80,11 @@ TEST(Env, GaitClockAndItsContactScheduleFollowEpisodeTime) {
   // down, so half of its feet match
   ASSERT_TRUE(env.state().feet[0].contact && env.state().feet[1].contact);
   EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 0.5);
+  // the right leg is 56% through its swing: its reference bends the knee by 0.5 sin(0.5625 pi),
+  // which the standing robot (within a few hundredths of a radian of its stance) does not
+  const double knee = 0.5 * std::sin(M_PI * 0.5625);
+  EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kGaitJointReference)],
+              std::exp(-2.0 * knee * std::sqrt(1.5)), 0.03);
   // a new episode starts the clock at phase 0; under a standing command both feet match
   env.reset(tile, 1, Eigen::Vector3d::Zero());
   env.write_observation(field_bit(ObsField::kGaitClock), 0, &obs);
@@ -87,6 +92,7 @@ TEST(Env, GaitClockAndItsContactScheduleFollowEpisodeTime) {
   EXPECT_EQ(obs.gait_clock.data[1], 1.0f);
   for (int i = 0; i < 10; ++i) r = env.step(zero);
   EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 1.0);
+  EXPECT_GT(r.reward.term[static_cast<int>(RewardTerm::kGaitJointReference)], 0.9);  // the stance is the reference
 }
 
 TEST(Env, ScriptedCollapseTerminatesAsAFall) {

@@ -210,6 +210,38 @@ TEST(Rewards, GaitContactCountsFeetMatchingTheClocksSchedule) {
   EXPECT_THROW(read_reward_params(ConfigNode::parse("gait_stance_fraction: 0.4\n", "r.yaml")), std::exception);
 }
 
+TEST(Rewards, GaitJointReferenceBendsTheSwingLegsKneeAndLevelsItsSole) {
+  RewardParams p;  // stance 0.6, knee amplitude 0.5 rad
+  // left leg (0) swings for phase in [0.6, 1): mid-swing at 0.8
+  const Eigen::Vector3d mid = gait_swing_reference(p, 0, 0.8, 0.5);
+  EXPECT_NEAR(mid.y(), 0.5, 1e-12);   // knee
+  EXPECT_NEAR(mid.x(), -0.25, 1e-12);  // hip pitch: thigh forward (robot.yaml's stance: hip -0.254)
+  EXPECT_NEAR(mid.z(), -0.25, 1e-12);  // ankle pitch
+  EXPECT_NEAR(gait_swing_reference(p, 0, 0.7, 0.5).y(), 0.5 * std::sin(M_PI * 0.25), 1e-12);
+  EXPECT_EQ(gait_swing_reference(p, 0, 0.3, 0.5), Eigen::Vector3d::Zero());  // stance
+  EXPECT_NEAR(gait_swing_reference(p, 1, 0.3, 0.5).y(), 0.5, 1e-12);        // right: 0.8
+  EXPECT_EQ(gait_swing_reference(p, 1, 0.3, 0.05), Eigen::Vector3d::Zero()); // standing command
+
+  RewardInputs in = standing();
+  in.command_speed_mps = 0.5;
+  in.gait_phase = 0.8;  // left mid-swing, right in stance
+  in.leg_pitch_q_rel = Eigen::VectorXd::Zero(6);
+  // at the default stance the error is the reference itself: 0.5 x sqrt(0.25 + 1 + 0.25)
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kGaitJointReference), std::exp(-2.0 * 0.5 * std::sqrt(1.5)), 1e-12);
+  in.leg_pitch_q_rel << -0.25, 0.5, -0.25, 0, 0, 0;  // on the reference
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kGaitJointReference), 1.0, 1e-12);
+  in.leg_pitch_q_rel << -0.25, 0.5, -0.25, 0, 0.1, 0;  // the stance knee 0.1 rad off
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kGaitJointReference), std::exp(-0.2), 1e-12);
+  in.leg_pitch_q_rel << 0, 0, 0, -0.25, 0.5, -0.25;  // the wrong leg bent
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kGaitJointReference), std::exp(-2.0 * std::sqrt(2 * 0.375)), 1e-12);
+  EXPECT_EQ(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kGaitJointReference)], 0.0);  // default weight
+  in.leg_pitch_q_rel.resize(0);  // a robot without those joints: no term
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kGaitJointReference), 0.0);
+  p = read_reward_params(ConfigNode::parse("weights: {gait_joint_reference: 0.6}\ngait_knee_amplitude_rad: 0.3\n", "r.yaml"));
+  EXPECT_NEAR(gait_swing_reference(p, 0, 0.8, 0.5).y(), 0.3, 1e-12);
+  EXPECT_EQ(reward_term_name(RewardTerm::kGaitJointReference), "gait_joint_reference");
+}
+
 TEST(Rewards, IllegalContactAndNamesAndConfig) {
   RewardInputs in = standing();
   in.illegal_contact_bodies = 3;
