@@ -368,32 +368,31 @@ void copy_adding_gait_clock(const ActorCriticImpl& src, ActorCriticImpl* dst) {
     throw std::runtime_error("copy_adding_gait_clock: expected the same network without and with the clock");
   torch::NoGradGuard no_grad;
   constexpr std::int64_t p = kProprioInput, c = kGaitClockDim;
-  const auto src_params = src.named_parameters();
-  for (auto& item : dst->named_parameters()) {
-    const torch::Tensor* from = src_params.find(item.key());
-    if (!from) throw std::runtime_error("copy_adding_gait_clock: no parameter '" + item.key() + "' in the source");
-    torch::Tensor& to = item.value();
-    if (item.key() == "proprio.l0.weight" || item.key() == "critic.l0.weight") {
-      // input columns: proprio [0, p), then the clock [p, p + c), then (critic) the privileged
-      to.zero_();
-      to.slice(1, 0, p).copy_(from->slice(1, 0, p));
-      to.slice(1, p + c).copy_(from->slice(1, p));
-    } else {
-      to.copy_(*from);
+  // every named tensor of `to_all` from its namesake in `from_all`, the widened ones by `widen`
+  const auto copy_all = [](auto to_all, const auto& from_all, const char* what, const auto& widen) {
+    for (auto& item : to_all) {
+      const torch::Tensor* from = from_all.find(item.key());
+      if (!from)
+        throw std::runtime_error(std::string("copy_adding_gait_clock: no ") + what + " '" + item.key() + "' in the source");
+      if (!widen(item.key(), item.value(), *from)) item.value().copy_(*from);
     }
-  }
-  const auto src_buffers = src.named_buffers();
-  for (auto& item : dst->named_buffers()) {
-    const torch::Tensor* from = src_buffers.find(item.key());
-    if (!from) throw std::runtime_error("copy_adding_gait_clock: no buffer '" + item.key() + "' in the source");
-    torch::Tensor& to = item.value();
-    if (item.key() == "proprio_norm_mean" || item.key() == "proprio_norm_inv_std") {
-      to.slice(0, 0, p).copy_(from->slice(0, 0, p));
-      to.slice(0, p).fill_(item.key() == "proprio_norm_mean" ? 0.0 : std::sqrt(2.0));
-    } else {
-      to.copy_(*from);
-    }
-  }
+  };
+  copy_all(dst->named_parameters(), src.named_parameters(), "parameter",
+           [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
+             if (key != "proprio.l0.weight" && key != "critic.l0.weight") return false;
+             // input columns: proprio [0, p), then the clock [p, p + c), then (critic) the privileged
+             to.zero_();
+             to.slice(1, 0, p).copy_(from.slice(1, 0, p));
+             to.slice(1, p + c).copy_(from.slice(1, p));
+             return true;
+           });
+  copy_all(dst->named_buffers(), src.named_buffers(), "buffer",
+           [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
+             if (key != "proprio_norm_mean" && key != "proprio_norm_inv_std") return false;
+             to.slice(0, 0, p).copy_(from.slice(0, 0, p));
+             to.slice(0, p).fill_(key == "proprio_norm_mean" ? 0.0 : std::sqrt(2.0));
+             return true;
+           });
 }
 
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed) {
