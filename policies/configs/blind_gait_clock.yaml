@@ -16,9 +16,11 @@
 # 6. gait_joint_reference at 0.6: the hip pitch, knee and ankle pitch of both legs against a
 #    swing reference of the same clock (Humanoid-Gym's form, exp(-2 |q - q_ref|); the knee bends
 #    by up to 0.5 rad in its leg's swing, the hip and ankle by half that the other way). Why:
-#    gait_contact alone (this file's first run, 150 iterations, 0.9 M steps from session 5's
-#    stage 3b) stayed at what standing scores (0.48 weighted against 0.48 at the start): it pays
-#    only once a foot is off the ground. The reference pays for the first degree of knee bend.
+#    gait_contact alone (this file's first run, from session 5's stage 3b) sat at what standing
+#    scores (0.48 weighted) for its first ~150 iterations (0.9 M steps) and had only begun to
+#    lift the feet when run 2 took over at iteration 299 (0.52): it pays only once a foot is off
+#    the ground. The reference pays for the first degree of knee bend
+#    (policies/checkpoints/README.md, blind_gait/).
 # A warm start from a run without the clock adds it with zero weights (nets::copy_adding_gait_clock),
 # so the first iteration acts as the source did.
 num_envs: 256
