@@ -70,19 +70,22 @@ double sole_violation_fraction(const std::vector<double>& d, double low, double 
   return static_cast<double>(bad) / static_cast<double>(d.size());
 }
 
+namespace {
+// Leg `leg`'s own phase in [0, 1): the right leg runs half a period behind the left.
+double leg_phase(int leg, double phase) {
+  const double shifted = phase + 0.5 * leg;
+  return shifted - std::floor(shifted);
+}
+}  // namespace
+
 bool gait_stance_scheduled(const RewardParams& p, int foot, double phase, double command_speed_mps) {
   if (command_speed_mps <= p.gait_min_command_mps) return true;
-  double leg_phase = phase + 0.5 * foot;
-  leg_phase -= std::floor(leg_phase);
-  return leg_phase < p.gait_stance_fraction;
+  return leg_phase(foot, phase) < p.gait_stance_fraction;
 }
 
 Eigen::Vector3d gait_swing_reference(const RewardParams& p, int leg, double phase, double command_speed_mps) {
-  if (command_speed_mps <= p.gait_min_command_mps) return Eigen::Vector3d::Zero();
-  double leg_phase = phase + 0.5 * leg;
-  leg_phase -= std::floor(leg_phase);
-  if (leg_phase < p.gait_stance_fraction) return Eigen::Vector3d::Zero();
-  const double progress = (leg_phase - p.gait_stance_fraction) / (1.0 - p.gait_stance_fraction);
+  if (gait_stance_scheduled(p, leg, phase, command_speed_mps)) return Eigen::Vector3d::Zero();
+  const double progress = (leg_phase(leg, phase) - p.gait_stance_fraction) / (1.0 - p.gait_stance_fraction);
   const double knee = p.gait_knee_amplitude_rad * std::sin(M_PI * progress);
   // thigh forward by knee/2 and the shank back by knee/2 from it: the ankle's -knee/2 levels the sole
   return Eigen::Vector3d(-0.5 * knee, knee, -0.5 * knee);
