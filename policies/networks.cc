@@ -362,37 +362,80 @@ void ActorCriticImpl::set_normalization(const torch::Tensor& proprio_mean,
   privileged_inv_std_.copy_(1.0 / privileged_std);
 }
 
+namespace {
+
+// Copies every named tensor of `to_all` from its namesake in `from_all`; `widen` may copy one
+// itself (returning true) where the shapes differ by design. A name missing from the source is
+// an error unless `may_be_new` says the destination has it on its own (`who` names the caller).
+template <class To, class From, class Widen, class MayBeNew>
+void copy_named(To to_all, const From& from_all, const char* who, const char* what, const Widen& widen,
+                const MayBeNew& may_be_new) {
+  for (auto& item : to_all) {
+    const torch::Tensor* from = from_all.find(item.key());
+    if (!from) {
+      if (may_be_new(item.key())) continue;
+      throw std::runtime_error(std::string(who) + ": no " + what + " '" + item.key() + "' in the source");
+    }
+    if (!widen(item.key(), item.value(), *from)) item.value().copy_(*from);
+  }
+}
+
+bool is_new_never(const std::string&) { return false; }
+
+}  // namespace
+
 void copy_adding_gait_clock(const ActorCriticImpl& src, ActorCriticImpl* dst) {
   if (src.config().gait_clock || !dst->config().gait_clock || src.config().kind != dst->config().kind ||
       src.config().log_std != dst->config().log_std)
     throw std::runtime_error("copy_adding_gait_clock: expected the same network without and with the clock");
   torch::NoGradGuard no_grad;
   constexpr std::int64_t p = kProprioInput, c = kGaitClockDim;
-  // every named tensor of `to_all` from its namesake in `from_all`, the widened ones by `widen`
-  const auto copy_all = [](auto to_all, const auto& from_all, const char* what, const auto& widen) {
-    for (auto& item : to_all) {
-      const torch::Tensor* from = from_all.find(item.key());
-      if (!from)
-        throw std::runtime_error(std::string("copy_adding_gait_clock: no ") + what + " '" + item.key() + "' in the source");
-      if (!widen(item.key(), item.value(), *from)) item.value().copy_(*from);
-    }
+  constexpr const char* who = "copy_adding_gait_clock";
+  copy_named(dst->named_parameters(), src.named_parameters(), who, "parameter",
+             [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
+               if (key != "proprio.l0.weight" && key != "critic.l0.weight") return false;
+               // input columns: proprio [0, p), then the clock [p, p + c), then (critic) the privileged
+               to.zero_();
+               to.slice(1, 0, p).copy_(from.slice(1, 0, p));
+               to.slice(1, p + c).copy_(from.slice(1, p));
+               return true;
+             },
+             is_new_never);
+  copy_named(dst->named_buffers(), src.named_buffers(), who, "buffer",
+             [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
+               if (key != "proprio_norm_mean" && key != "proprio_norm_inv_std") return false;
+               to.slice(0, 0, p).copy_(from.slice(0, 0, p));
+               to.slice(0, p).fill_(key == "proprio_norm_mean" ? 0.0 : std::sqrt(2.0));
+               return true;
+             },
+             is_new_never);
+}
+
+void copy_blind_into_perceptive(const ActorCriticImpl& blind, ActorCriticImpl* dst) {
+  if (blind.config().kind != NetworkKind::kBlind || dst->config().kind == NetworkKind::kBlind ||
+      blind.config().gait_clock != dst->config().gait_clock || blind.config().log_std != dst->config().log_std)
+    throw std::runtime_error(
+        "copy_blind_into_perceptive: expected a blind network and a perceptive one with the same "
+        "gait_clock and log_std settings");
+  torch::NoGradGuard no_grad;
+  constexpr const char* who = "copy_blind_into_perceptive";
+  // the perception encoder's blocks: the only names the blind network lacks
+  const auto is_perception = [&](const std::string& key) {
+    const std::string block = key.substr(0, key.find('.'));
+    return block == "points" || block == "cross_attention" || block == "concat_reduce" ||
+           block == "concat_mlp" || block == "height" || block == "depth_front" || block == "depth_rear";
   };
-  copy_all(dst->named_parameters(), src.named_parameters(), "parameter",
-           [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
-             if (key != "proprio.l0.weight" && key != "critic.l0.weight") return false;
-             // input columns: proprio [0, p), then the clock [p, p + c), then (critic) the privileged
-             to.zero_();
-             to.slice(1, 0, p).copy_(from.slice(1, 0, p));
-             to.slice(1, p + c).copy_(from.slice(1, p));
-             return true;
-           });
-  copy_all(dst->named_buffers(), src.named_buffers(), "buffer",
-           [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
-             if (key != "proprio_norm_mean" && key != "proprio_norm_inv_std") return false;
-             to.slice(0, 0, p).copy_(from.slice(0, 0, p));
-             to.slice(0, p).fill_(key == "proprio_norm_mean" ? 0.0 : std::sqrt(2.0));
-             return true;
-           });
+  copy_named(dst->named_parameters(), blind.named_parameters(), who, "parameter",
+             [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
+               if (key != "trunk.l0.weight") return false;
+               // input columns: the proprio features [0, kState), then the perception features
+               to.zero_();
+               to.slice(1, 0, kState).copy_(from);
+               return true;
+             },
+             is_perception);
+  copy_named(dst->named_buffers(), blind.named_buffers(), who, "buffer",
+             [](const std::string&, torch::Tensor&, const torch::Tensor&) { return false; }, is_perception);
 }
 
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed) {

@@ -202,6 +202,16 @@ TORCH_MODULE(ActorCritic);
 // training can learn to use it (a warm start of a standing policy into a clocked one).
 void copy_adding_gait_clock(const ActorCriticImpl& src, ActorCriticImpl* dst);
 
+// Copies `blind`, a blind network, into `dst`, a perceptive one (any other kind) with the same
+// gait-clock and log-std settings: the proprio MLP, the trunk, the heads, the critic and the
+// normalization come from `blind`; the trunk's first layer gets zero columns for the perception
+// features; the perception encoder keeps its own initialization. `dst` then acts and values
+// exactly as `blind` did, whatever it perceives. Training reaches the encoder through those
+// columns: their first gradient is the encoder's output times the trunk's, and once they are
+// not zero the encoder's own gradients are not either (a warm start of a perceptive policy from
+// a walking blind one).
+void copy_blind_into_perceptive(const ActorCriticImpl& blind, ActorCriticImpl* dst);
+
 // Builds a network with weights drawn from `seed` (torch's generator, seeded).
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed);
 

@@ -652,7 +652,10 @@ class Trainer {
       for (const nlohmann::json* src = &init_from_; src->is_object();
            src = src->contains("init_from") ? &src->at("init_from") : &kNoSource) {
         char what[160];
-        std::snprintf(what, sizeof what, " (%d iterations, %lld steps, %.2f h)", src->at("iteration").get<int>(),
+        // a source's kind is recorded since warm starts could change it; older states lack it
+        const std::string kind = src->contains("policy") ? src->at("policy").get<std::string>() + ", " : "";
+        std::snprintf(what, sizeof what, " (%s%d iterations, %lld steps, %.2f h)", kind.c_str(),
+                      src->at("iteration").get<int>(),
                       static_cast<long long>(src->at("env_steps").get<std::int64_t>()),
                       src->at("wall_time_s").get<double>() / 3600.0);
         card.initialized_from.push_back("`" + src->at("dir").get<std::string>() + "`" + what);
@@ -716,8 +719,8 @@ class Trainer {
   }
 
   // The network's weights and the observation normalizers it was trained with: what a resume
-  // and a warm start both take from a state.
-  // A warm start may add the gait clock to a network that had none (`widen`).
+  // and a warm start both take from a state. A warm start (`widen`) may add the gait clock to a
+  // network that had none, and may start a perceptive kind from a blind run (check_warm_start_kind).
   void load_network_and_normalizers(torch::serialize::InputArchive& archive, const nlohmann::json& st,
                                     bool widen = false) {
     const bool source_clock = st.value("gait_clock", false);  // absent: a run from before the clock
@@ -726,26 +729,56 @@ class Trainer {
                                ", the configuration's network.gait_clock is " +
                                (config_.network.gait_clock ? "true" : "false") +
                                (widen ? " (a warm start can add the clock, not remove it)" : ""));
+    const NetworkKind source_kind = network_kind_from_name(st.at("policy").get<std::string>());
+    const bool adds_clock = source_clock != config_.network.gait_clock;
     stats_from_json(st.at("privileged_stats"), &privileged_stats_);
     torch::serialize::InputArchive model;
     archive.read("model", model);
-    if (source_clock == config_.network.gait_clock) {
+    if (!adds_clock && source_kind == config_.network.kind) {
       stats_from_json(st.at("proprio_stats"), &proprio_stats_);
       net_->load(model);
       return;
     }
-    NetworkConfig without = config_.network;
-    without.gait_clock = false;
-    nets::ActorCritic source = nets::make_actor_critic(without, config_.seed);
+    // the source's own network, then (if it had none) the clock added, then (if it was blind)
+    // the perception added
+    NetworkConfig as_saved = config_.network;
+    as_saved.kind = source_kind;
+    as_saved.gait_clock = source_clock;
+    nets::ActorCritic source = nets::make_actor_critic(as_saved, config_.seed);
     source->load(model);
-    nets::copy_adding_gait_clock(*source, net_);
+    if (adds_clock && source_kind == config_.network.kind) {
+      nets::copy_adding_gait_clock(*source, net_);
+    } else if (adds_clock) {
+      NetworkConfig clocked = as_saved;
+      clocked.gait_clock = true;
+      nets::ActorCritic widened = nets::make_actor_critic(clocked, config_.seed);
+      nets::copy_adding_gait_clock(*source, widened.get());
+      nets::copy_blind_into_perceptive(*widened, net_);
+    } else {
+      nets::copy_blind_into_perceptive(*source, net_);
+    }
+    RunningStats saved;
+    stats_from_json(st.at("proprio_stats"), &saved);
+    if (!adds_clock) {
+      proprio_stats_ = saved;
+      return;
+    }
     // the clock's statistics as if already seen over as many samples: mean 0, variance 1/2
-    RunningStats old;
-    stats_from_json(st.at("proprio_stats"), &old);
-    std::vector<double> mean = old.mean(), m2 = old.m2();
+    std::vector<double> mean = saved.mean(), m2 = saved.m2();
     mean.resize(mean.size() + kGaitClockDim, 0.0);
-    m2.resize(m2.size() + kGaitClockDim, 0.5 * old.count());
-    proprio_stats_.restore(old.count(), mean, m2);
+    m2.resize(m2.size() + kGaitClockDim, 0.5 * saved.count());
+    proprio_stats_.restore(saved.count(), mean, m2);
+  }
+
+  // A warm start takes a run of the same kind, or a blind run into a perceptive kind.
+  void check_warm_start_kind(const nlohmann::json& st) const {
+    const std::string policy = st.at("policy").get<std::string>();
+    const std::string_view mine = network_kind_info(config_.policy).name;
+    const std::string_view blind = network_kind_info(NetworkKind::kBlind).name;
+    if (policy != mine && policy != blind)
+      throw std::runtime_error("field 'policy' is '" + policy + "', this run trains '" + std::string(mine) +
+                               "' (a warm start takes a run of the same kind, or a '" + std::string(blind) +
+                               "' one)");
   }
 
   void warm_start() {
@@ -753,10 +786,11 @@ class Trainer {
     nlohmann::json st;
     open_state(options_.init_from, "--init-from", &archive, &st);
     read_state_or_fail(options_.init_from / kStateFile, "--init-from: ", "weights do not fit this network", [&] {
-      check_policy_kind(st);
+      check_warm_start_kind(st);
       load_network_and_normalizers(archive, st, /*widen=*/true);
       net_->set_action_log_std(config_.network.init_log_std);
       init_from_ = {{"dir", options_.init_from.string()},
+                    {"policy", st.at("policy").get<std::string>()},
                     {"iteration", st.at("iteration").get<int>()},
                     {"env_steps", st.at("env_steps").get<std::int64_t>()},
                     {"wall_time_s", st.at("wall_time_s").get<double>()}};

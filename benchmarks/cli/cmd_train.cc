@@ -148,7 +148,9 @@ CommandRegistrar train_registrar(20, "train", [](CLI::App& app) {
   sub->add_option("--out", args->out, "Run folder");
   sub->add_option("--resume", args->resume, "Continue the run in this folder from its last checkpoint");
   sub->add_option("--init-from", args->init_from,
-                  "Warm start: a new run from this run folder's trained weights and normalizers")->check(CLI::ExistingDirectory);
+                  "Warm start: a new run from this run folder's trained weights and normalizers "
+                  "(same kind, or a blind run into a perceptive kind)")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--action-std", args->action_std,
                   "With --init-from: the action noise std to restart exploration at (default: the config's)")
       ->check(CLI::PositiveNumber);

@@ -377,6 +377,78 @@ TEST(Networks, AddingTheGaitClockToATrainedNetworkKeepsWhatItComputes) {
   EXPECT_THROW(nets::copy_adding_gait_clock(widened.module(), &source.module()), std::runtime_error);
 }
 
+TEST(Networks, ABlindNetworkCopiedIntoAPerceptiveOneActsAsItDidUntilTrainingReachesThePerception) {
+  NetworkConfig blind_config;
+  blind_config.kind = NetworkKind::kBlind;
+  blind_config.gait_clock = true;
+  NetworkPolicy blind(blind_config, 8);
+  auto& b = blind.module();
+  b.set_normalization(torch::full({b.proprio_input_dim()}, 0.1), torch::full({b.proprio_input_dim()}, 2.0),
+                      torch::full({kPrivilegedDim}, -0.2), torch::full({kPrivilegedDim}, 0.5), 5.0f);
+  for (NetworkKind kind : {NetworkKind::kHeightSampling, NetworkKind::kDepthCnn, NetworkKind::kUniPoint,
+                           NetworkKind::kConcat}) {
+    const std::string name(network_kind_info(kind).name);
+    NetworkConfig config = blind_config;
+    config.kind = kind;
+    NetworkPolicy perceptive(config, 9);
+    nets::copy_blind_into_perceptive(b, &perceptive.module());
+    const int n = perceptive.inputs().num_tokens;
+    // two batches with the same proprioception and different perception
+    const Observation seen = random_observation(3, n, n / 2, 10);
+    Observation other = random_observation(3, n, n, 11);
+    for (ObsField f : {ObsField::kProprioHistory, ObsField::kCommand, ObsField::kPrivileged, ObsField::kGaitClock})
+      other.field(f) = seen.field(f);
+    const std::vector<float> a_blind = mean_actions(blind, seen);
+    const FloatTensor v_blind = blind.value(seen);
+    for (const Observation* obs : {&seen, static_cast<const Observation*>(&other)}) {
+      const std::vector<float> a = mean_actions(perceptive, *obs);
+      ASSERT_EQ(a.size(), a_blind.size()) << name;
+      for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], a_blind[i], 1e-5) << name << " " << i;
+      const FloatTensor v = perceptive.value(*obs);
+      for (std::size_t i = 0; i < v.data.size(); ++i) EXPECT_NEAR(v.data[i], v_blind.data[i], 1e-4) << name;
+    }
+    // the first gradient reaches the trunk's perception columns, not yet the encoder
+    auto& m = perceptive.module();
+    const nets::TorchObs input = nets::to_torch(other, perceptive.inputs().fields, n);
+    const auto backward = [&] {
+      m.zero_grad();
+      m.actor(input).mean.square().sum().backward();
+    };
+    const auto encoder_gradient = [&] {  // |gradient| summed over the perception encoder
+      double sum = 0;
+      for (auto& p : m.named_parameters()) {
+        const std::string block = p.key().substr(0, p.key().find('.'));
+        const bool blind_block = block == "proprio" || block == "trunk" || block == "mean_head" ||
+                                 block == "log_std" || block == "critic";
+        if (!blind_block && p.value().grad().defined()) sum += p.value().grad().abs().sum().item<double>();
+      }
+      return sum;
+    };
+    backward();
+    torch::Tensor trunk = m.named_parameters()["trunk.l0.weight"];
+    const std::int64_t proprio_features = b.named_parameters()["trunk.l0.weight"].size(1);
+    const torch::Tensor perception_grad = trunk.grad().slice(1, proprio_features).clone();
+    EXPECT_GT(perception_grad.abs().sum().item<double>(), 0.0) << name;
+    EXPECT_GT(trunk.grad().slice(1, 0, proprio_features).abs().sum().item<double>(), 0.0) << name;
+    EXPECT_EQ(encoder_gradient(), 0.0) << name;
+    // one step on those columns, and the encoder gets gradients of its own
+    {
+      torch::NoGradGuard no_grad;
+      trunk.slice(1, proprio_features).sub_(perception_grad.sign() * 1e-2);
+    }
+    backward();
+    EXPECT_GT(encoder_gradient(), 0.0) << name;
+  }
+  // a perceptive source, a blind destination, or a different clock setting is refused
+  NetworkConfig height = blind_config, unclocked_height = blind_config;
+  height.kind = unclocked_height.kind = NetworkKind::kHeightSampling;
+  unclocked_height.gait_clock = false;
+  NetworkPolicy h(height, 3), h_plain(unclocked_height, 3), blind2(blind_config, 4);
+  EXPECT_THROW(nets::copy_blind_into_perceptive(h.module(), &blind2.module()), std::runtime_error);
+  EXPECT_THROW(nets::copy_blind_into_perceptive(b, &blind2.module()), std::runtime_error);
+  EXPECT_THROW(nets::copy_blind_into_perceptive(b, &h_plain.module()), std::runtime_error);
+}
+
 TEST(Networks, SamplingIsSeededAndItsLogProbabilityMatchesTheGaussian) {
   NetworkConfig config;
   config.kind = NetworkKind::kBlind;

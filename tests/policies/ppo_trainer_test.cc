@@ -53,15 +53,20 @@ TrainSummary train(const TrainConfig& c, const std::filesystem::path& dir, bool 
 // What a checkpoint's network computes on a fixed batch of 4 observations (values of the size
 // real observations have): mean actions, log-std and values, concatenated.
 // A clocked network reads a clock of (sin, cos) at 4 phases.
-std::vector<float> outputs(const std::filesystem::path& ckpt) {
-  auto p = NetworkPolicy::load_checkpoint(ckpt, NetworkKind::kBlind);
+// A height-sampling network also reads a height map (the same for every `height_seed`).
+std::vector<float> outputs(const std::filesystem::path& ckpt, NetworkKind kind = NetworkKind::kBlind,
+                           std::uint64_t height_seed = 8) {
+  auto p = NetworkPolicy::load_checkpoint(ckpt, kind);
   Observation obs;
   const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
-                              field_bit(ObsField::kPrivileged) | field_bit(ObsField::kGaitClock);
+                              field_bit(ObsField::kPrivileged) | field_bit(ObsField::kGaitClock) |
+                              field_bit(ObsField::kHeightMap);
   obs.allocate(4, fields);
   RandomEngine rng = make_stream(7, 0, 0, StreamPurpose::kGeneric);
   for (FloatTensor* t : {&obs.proprio_history, &obs.command, &obs.privileged})
     for (float& x : t->data) x = static_cast<float>(normal(rng, 0.0, 2.0));
+  RandomEngine height_rng = make_stream(height_seed, 0, 0, StreamPurpose::kGeneric);
+  for (float& x : obs.height_map.data) x = static_cast<float>(normal(height_rng, 0.0, 0.3));
   obs.gait_clock.data = {0, 1, 1, 0, 0, -1, -1, 0};
   ActionBatch a;
   EXPECT_TRUE(p->act_mean(obs, &a).ok());
@@ -237,19 +242,8 @@ TEST(PpoTrainer, AWarmStartTakesTheWeightsAndRestartsNoiseAndCounters) {
   c.iterations = 2;
   EXPECT_EQ(train(c, warm, true).iterations_done, 2);
   const std::string card = read_file(warm / "training_card.md");
-  EXPECT_NE(card.find("| weights initialized from | `" + source.string() + "` (8 iterations, 512 steps"),
+  EXPECT_NE(card.find("| weights initialized from | `" + source.string() + "` (blind, 8 iterations, 512 steps"),
             std::string::npos) << card;
-  // a source of another kind is refused with the option and the kind named
-  TrainConfig other = tiny(1, 1);
-  other.policy = NetworkKind::kHeightSampling;
-  finalize_train_config(&other);
-  try {
-    train(other, fresh_dir("warm_other"), false, source);
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("--init-from"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'blind'"), std::string::npos) << e.what();
-  }
 }
 
 TEST(PpoTrainer, AWarmStartCanAddTheGaitClockButAResumeKeepsItsOwn) {
@@ -281,6 +275,43 @@ TEST(PpoTrainer, AWarmStartCanAddTheGaitClockButAResumeKeepsItsOwn) {
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find("gait_clock"), std::string::npos) << e.what();
     }
+  }
+}
+
+TEST(PpoTrainer, APerceptiveRunCanBeWarmStartedFromABlindOneAndActsAsItDid) {
+  const auto source = fresh_dir("perceptive_source"), warm = fresh_dir("perceptive_warm");
+  const auto cold = fresh_dir("perceptive_cold");
+  train(tiny(4, 4), source, false);
+  TrainConfig c = tiny(1, 1);
+  c.policy = NetworkKind::kHeightSampling;
+  finalize_train_config(&c);
+  c.network.init_log_std = 0.0f;  // the source's
+  c.ppo.learning_rate = 1e-9;
+  train(c, warm, false, source);
+  train(c, cold, false);
+  // it acts as the blind source did, whatever the height map reads (the trunk's height columns
+  // start at zero), up to the normalizer's new samples; a cold start differs by far more
+  const std::size_t n_actions = 4 * kNumActions;
+  const std::vector<float> o_src = outputs(source / "policy.ckpt");
+  const std::vector<float> o_warm = outputs(warm / "policy.ckpt", NetworkKind::kHeightSampling);
+  const double warm_d = max_abs_difference(o_warm, o_src, n_actions);
+  const double cold_d = max_abs_difference(outputs(cold / "policy.ckpt", NetworkKind::kHeightSampling), o_src, n_actions);
+  EXPECT_LT(warm_d, 0.2 * cold_d) << warm_d << " vs " << cold_d;
+  // one update at a learning rate of 1e-9 has not yet made it read the height map
+  EXPECT_LT(max_abs_difference(outputs(warm / "policy.ckpt", NetworkKind::kHeightSampling, 9), o_warm, n_actions),
+            1e-4);
+  // its card names the source and its kind, and it resumes like any other run
+  EXPECT_NE(read_file(warm / "training_card.md").find("`" + source.string() + "` (blind, 4 iterations"),
+            std::string::npos);
+  c.iterations = 2;
+  EXPECT_EQ(train(c, warm, true).iterations_done, 2);
+  // any other change of kind is refused with the option and the kinds named
+  try {
+    train(tiny(1, 1), fresh_dir("perceptive_into_blind"), false, warm);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--init-from"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'height_sampling'"), std::string::npos) << e.what();
   }
 }
 
