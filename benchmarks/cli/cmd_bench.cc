@@ -32,8 +32,8 @@ struct BenchArgs {
 void run_bench(const BenchArgs& a) {
   Protocol protocol = load_protocol(a.protocol);
   if (a.seed >= 0) protocol.run_seed = static_cast<std::uint64_t>(a.seed);
-  // --policy NAME=SPEC replaces a protocol method of that name or adds one; a bare NAME is a
-  // built-in network of that name
+  // --policy NAME=SPEC (repeatable) replaces the protocol's methods with those given; a bare NAME
+  // is a built-in network of that name
   if (!a.policies.empty()) {
     std::vector<MethodSpec> methods;
     for (const std::string& p : a.policies) {
