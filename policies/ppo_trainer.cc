@@ -173,6 +173,7 @@ class Trainer {
   Trainer(const TrainConfig& config, const TrainOptions& options, const RolloutEnvFactory& make_envs)
       : config_(config), options_(options), rank_(mpi::rank()), ranks_(mpi::size()) {
     set_torch_threads(1, config_.learn_threads);
+    keep_freed_memory_for_reuse();
     VecEnvConfig vc;
     vc.num_envs = config_.num_envs;
     vc.threads = config_.threads;

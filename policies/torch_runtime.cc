@@ -8,6 +8,7 @@
 #include <malloc.h>
 
 #include <cstring>
+#include <limits>
 
 #include <filesystem>
 #include <fstream>
@@ -62,10 +63,16 @@ void set_torch_threads(int intra_op_threads, int blas_threads) {
   }
 }
 
+void keep_freed_memory_for_reuse() {
+  // no block is served by mmap (a threshold would still map the UniPoint update's largest
+  // intermediates), and the heap's free top is never trimmed
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+}
+
 void configure_torch_for_latency(int threads) {
   set_torch_threads(threads);
-  mallopt(M_MMAP_THRESHOLD, 256 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  keep_freed_memory_for_reuse();
 }
 
 }  // namespace unipoint

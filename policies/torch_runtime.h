@@ -22,9 +22,17 @@ void set_torch_threads(int threads);
 // 1.07 s with (1, 1) and 1.03 s with (2, 1).
 void set_torch_threads(int intra_op_threads, int blas_threads);
 
-// For latency measurements and deployment-like runs: `threads` intra-op threads, and glibc malloc
-// told to keep freed blocks instead of returning every tensor above 128 KiB to the kernel (each
-// fresh mapping costs page faults that, at batch 1, rival the arithmetic).
+// Tells glibc malloc to keep freed blocks for reuse instead of returning large ones to the
+// kernel: by default every tensor above 128 KiB (the threshold grows to at most 32 MiB) is a
+// fresh mapping, and each one costs page faults and zero-filling of its pages. Libtorch on the
+// CPU has no caching allocator, so a batch-1 forward and a PPO update allocate their
+// intermediates afresh at every call. Measured (a UniPoint update of 768 samples x 5 epochs,
+// quiet 2-core VM): 21.5 s with the default, 7.4 s with this; the blind update is unchanged.
+// The process keeps its peak heap: freed memory stays mapped.
+void keep_freed_memory_for_reuse();
+
+// For latency measurements and deployment-like runs: `threads` intra-op threads, and
+// keep_freed_memory_for_reuse (at batch 1 the page faults of fresh mappings rival the arithmetic).
 void configure_torch_for_latency(int threads);
 
 }  // namespace unipoint
