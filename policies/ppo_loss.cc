@@ -16,7 +16,7 @@ PpoLossTerms ppo_loss_terms(const PpoMinibatch& mb, const PpoConfig& ppo) {
   // bits from one version to the next.
   PpoLossTerms t;
   const torch::Tensor z = (mb.actions - mb.mean) * (-mb.log_std).exp();
-  const torch::Tensor log_prob = (-0.5 * z * z - mb.log_std - kHalfLog2Pi).sum(1);
+  const torch::Tensor log_prob = gaussian_log_prob(z, mb.log_std);
   t.entropy = (mb.log_std + 0.5 + kHalfLog2Pi).sum(1).mean();
   {
     // KL(old || new) of diagonal Gaussians: log(s/s_old) + (s_old^2 + (m_old - m)^2) / (2 s^2) - 1/2

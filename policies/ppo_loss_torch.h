@@ -12,6 +12,12 @@ namespace unipoint {
 
 inline const double kHalfLog2Pi = 0.5 * std::log(2.0 * M_PI);
 
+// Log-density [B] of a diagonal Gaussian at the point whose standardized offset is z = (a - mean)
+// / std [B, D]: the rollout knows z (its noise), the loss recomputes it from the stored action.
+inline torch::Tensor gaussian_log_prob(const torch::Tensor& z, const torch::Tensor& log_std) {
+  return (-0.5 * z * z - log_std - kHalfLog2Pi).sum(1);
+}
+
 // One minibatch: [B, D] and [B] tensors; mean, log_std and value carry the gradient.
 struct PpoMinibatch {
   torch::Tensor actions, mean, log_std, old_mean, old_log_std;  // [B, D]

@@ -295,7 +295,7 @@ class Trainer {
         torch::Tensor eps = torch::randn({static_cast<std::int64_t>(N) * ranks_, kNumActions}, gen);
         if (ranks_ > 1) eps = eps.slice(0, first_env_, first_env_ + N);
         a = out.mean + out.log_std.exp() * eps;
-        lp = (-0.5 * eps * eps - out.log_std - kHalfLog2Pi).sum(1);
+        lp = gaussian_log_prob(eps, out.log_std);
         mean = out.mean;
         log_std = out.log_std;
       }
