@@ -1,26 +1,15 @@
-# Stage 4 of the blind policy (session 6): the stage-3 recipe (blind_walk_stage.yaml, whose four
-# deviations from the paper stay) plus a gait clock, a fifth documented deviation:
-#   unipoint train --policy blind --config policies/configs/blind_gait_clock.yaml \
-#     --init-from DIR --action-std 0.3 --out NEW
-# 5. network.gait_clock: the actor and critic also read (sin, cos) of the gait phase
-#    (ObsField::kGaitClock, period 0.8 s from each episode's start), and the gait_contact term
-#    pays for each foot whose contact matches the phase's schedule (each foot down for 60% of
-#    the period, the two half a period apart; both down under a standing command). Humanoid
-#    work with a clock input uses this form (e.g. Unitree's rl_gym "contact" term); the paper's
-#    blind baseline has no clock. Why: the two stage-3 runs of session 5 (6.6 M steps) learned to
-#    stand more surely and never to step: no term of the paper's table pays for lifting a foot,
-#    and the air-time aid pays only once a foot is up, which a standing policy's small action
-#    noise rarely makes happen. The schedule pays for every step in which the scheduled foot is
-#    off the ground: a standing robot matches 60% of it, a stepping one 100%, at 0.8 x 0.4 = 0.32
-#    per step, about what walking adds to lin_vel_xy at a 0.5 m/s command.
-# 6. gait_joint_reference at 0.6: the hip pitch, knee and ankle pitch of both legs against a
-#    swing reference of the same clock (Humanoid-Gym's form, exp(-2 |q - q_ref|); the knee bends
-#    by up to 0.5 rad in its leg's swing, the hip and ankle by half that the other way). Why:
-#    gait_contact alone (this file's first run, 150 iterations, 0.9 M steps from session 5's
-#    stage 3b) stayed at what standing scores (0.48 weighted against 0.48 at the start): it pays
-#    only once a foot is off the ground. The reference pays for the first degree of knee bend.
-# A warm start from a run without the clock adds it with zero weights (nets::copy_adding_gait_clock),
-# so the first iteration acts as the source did.
+# Stage 5 of the blind policy (session 7): blind_gait_clock.yaml (six documented deviations from
+# the paper, listed there) with a seventh:
+#   unipoint train --policy blind --config policies/configs/blind_gait_track.yaml \
+#     --init-from policies/checkpoints/blind_gait --action-std 0.275 --out NEW
+# 7. lin_vel_xy at 1.5 instead of the paper's 0.6. Why: after 1,525 iterations (9.4 M steps)
+#    the blind_gait run stepped in place: of its ~1.76 weighted reward per step, the two clock
+#    terms paid 1.11 (gait_contact 0.71 of 0.8, gait_joint_reference 0.40 of 0.6) and velocity
+#    tracking 0.44 of 0.6 (standing under these commands scores ~0.32), so walking could add at
+#    most a sixth of what stepping in place already earned, while a fall ends all of it (falls
+#    were 35-55 % of episodes). Its lin_vel_xy had been flat at ~0.42 for 300 iterations and the
+#    quick bench distance fell from 0.48 m (884 iterations) to 0.14 m (1,525). At 1.5 a tracked
+#    1 m/s command is worth more than both clock terms together.
 num_envs: 256
 threads: 2
 learn_threads: 2
@@ -47,6 +36,7 @@ env:
     total_scale: 0.02
     gait_stance_fraction: 0.6
     weights:
+      lin_vel_xy: 1.5         # deviation 7 (the paper: 0.6)
       action_rate: -0.01
       action_smooth: -0.005
       feet_air_time: 0.5
