@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 #include <stdexcept>
 
 namespace unipoint::nets {
@@ -419,11 +420,12 @@ void copy_blind_into_perceptive(const ActorCriticImpl& blind, ActorCriticImpl* d
         "gait_clock and log_std settings");
   torch::NoGradGuard no_grad;
   constexpr const char* who = "copy_blind_into_perceptive";
-  // the perception encoder's blocks: the only names the blind network lacks
+  // the perception encoder: the top-level blocks the blind network does not have (derived, so a
+  // new encoder needs no list here; a missing name inside a shared block is still an error)
+  std::set<std::string> blind_blocks;
+  for (const auto& item : blind.named_parameters()) blind_blocks.insert(item.key().substr(0, item.key().find('.')));
   const auto is_perception = [&](const std::string& key) {
-    const std::string block = key.substr(0, key.find('.'));
-    return block == "points" || block == "cross_attention" || block == "concat_reduce" ||
-           block == "concat_mlp" || block == "height" || block == "depth_front" || block == "depth_rear";
+    return blind_blocks.count(key.substr(0, key.find('.'))) == 0;
   };
   copy_named(dst->named_parameters(), blind.named_parameters(), who, "parameter",
              [&](const std::string& key, torch::Tensor& to, const torch::Tensor& from) {
