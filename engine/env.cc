@@ -190,6 +190,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   command_fixed_ = command.has_value();
   if (command) {
     command_ = *command;
+    heading_hold_ = config_.commands.heading_hold_in_evaluation;
   } else {
     sample_command();
   }
@@ -215,6 +216,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   proprio_history_.assign(kProprioHistory, frame);
   if (rig_) rig_->reset(run_seed_, static_cast<std::uint64_t>(env_index_), episode);
   if (occlusion_) occlusion_->set_terrain(tile.embree);
+  update_heading_hold();
 }
 
 void Env::sample_command() {
@@ -222,6 +224,18 @@ void Env::sample_command() {
   command_ = Eigen::Vector3d(uniform(command_rng_, cr.vx_mps.lo, cr.vx_mps.hi),
                              uniform(command_rng_, cr.vy_mps.lo, cr.vy_mps.hi),
                              uniform(command_rng_, cr.yaw_rate_radps.lo, cr.yaw_rate_radps.hi));
+  // drawn only when some share holds the heading, so the paper's recipe keeps its streams
+  heading_hold_ = cr.heading_hold_fraction > 0.0 &&
+                  uniform(command_rng_, 0.0, 1.0) < cr.heading_hold_fraction;
+}
+
+void Env::update_heading_hold() {
+  if (!heading_hold_) return;
+  const CommandRanges& cr = config_.commands;
+  // the track's +x axis, along which progress is measured (a backward track is walked facing +x)
+  const double error_rad = std::remainder(-state_.yaw(), 2.0 * M_PI);
+  command_.z() = std::clamp(cr.heading_gain_per_s * error_rad, cr.yaw_rate_radps.lo,
+                            cr.yaw_rate_radps.hi);
 }
 
 void Env::capture_state() {
@@ -404,6 +418,8 @@ StepResult Env::step(const Eigen::VectorXd& action) {
     stats_.crossed_goal = true;
     stats_.goal_time_s = state_.time_s;
   }
+  // the next observation and this command's next reward see the yaw rate for the new heading
+  update_heading_hold();
   return out;
 }
 

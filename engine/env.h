@@ -57,7 +57,9 @@ class Env {
   Env& operator=(const Env&) = delete;
 
   // Starts episode `episode` on `tile`. `command` (v_x, v_y, yaw rate) fixes the command;
-  // nullopt samples it from the configured ranges.
+  // nullopt samples it from the configured ranges. Either way the yaw rate may be replaced
+  // every step by the heading hold (config.commands: heading_hold_in_evaluation for a fixed
+  // command, heading_hold_fraction for drawn ones).
   void reset(const TerrainTile& tile, std::uint64_t episode,
              std::optional<Eigen::Vector3d> command = std::nullopt);
   // One control step. `action` has 23 entries (policy units); non-finite actions are the
@@ -86,6 +88,8 @@ class Env {
  private:
   void physics_substep();
   void sample_command();
+  // the yaw-rate command of a heading-holding episode, from the current base yaw
+  void update_heading_hold();
   void capture_state();
   void compute_proprio_frame(Eigen::VectorXf* frame);
   RewardInputs reward_inputs(const Eigen::VectorXd& action) const;
@@ -108,6 +112,7 @@ class Env {
   RandomEngine command_rng_;
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   bool command_fixed_ = false;
+  bool heading_hold_ = false;  // this command's yaw rate holds the track heading
   int obs_delay_substeps_ = 0;
   long substep_ = 0;
 

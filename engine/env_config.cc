@@ -50,6 +50,15 @@ EnvConfig read_env_config(const ConfigNode& node) {
     c.commands.vy_mps = read_range(o, "vy_mps", c.commands.vy_mps);
     c.commands.yaw_rate_radps = read_range(o, "yaw_rate_radps", c.commands.yaw_rate_radps);
     o.read("resample_interval_s", &c.commands.resample_interval_s);
+    o.read("heading_gain_per_s", &c.commands.heading_gain_per_s);
+    o.read("heading_hold_in_evaluation", &c.commands.heading_hold_in_evaluation);
+    o.read("heading_hold_fraction", &c.commands.heading_hold_fraction);
+    if (!(c.commands.heading_gain_per_s >= 0.0)) {
+      o.child("heading_gain_per_s")->fail("expected a gain >= 0 (1/s)");
+    }
+    if (!(c.commands.heading_hold_fraction >= 0.0 && c.commands.heading_hold_fraction <= 1.0)) {
+      o.child("heading_hold_fraction")->fail("expected a share in [0, 1]");
+    }
     o.finish();
   }
   if (auto n = r.child("rewards")) c.rewards = read_reward_params(*n);

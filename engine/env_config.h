@@ -17,6 +17,17 @@ struct CommandRanges {
   Range vy_mps{-0.55, 0.55};
   Range yaw_rate_radps{-1.2, 1.2};
   double resample_interval_s = 0.0;  // 0: one command per episode
+  // Heading hold: the yaw-rate command becomes gain * (track heading - base yaw), wrapped to
+  // (-pi, pi] and clipped to yaw_rate_radps, recomputed every control step, as legged_gym's and
+  // Isaac Lab's heading commands do. The track heading is yaw 0, the +x axis along which the
+  // track is laid and progress is measured, whatever the start pose's yaw. Why: a velocity
+  // command is in the heading frame, so with a fixed zero yaw rate every heading drift turns the
+  // walk off the track and the benchmark's distance measures the drift, not the walking.
+  double heading_gain_per_s = 0.5;     // legged_gym's and Isaac Lab's stiffness
+  bool heading_hold_in_evaluation = true;  // fixed (evaluation) commands hold the track heading
+  // share of drawn (training) commands that hold the track heading instead of a drawn yaw rate;
+  // 0 is the paper's recipe (every yaw rate drawn), and then no extra number is drawn
+  double heading_hold_fraction = 0.0;
 };
 
 struct ObservationNoise {

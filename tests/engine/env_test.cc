@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -191,10 +192,86 @@ TEST(Env, CommandsAreRedrawnMidEpisodeOnlyWhenConfigured) {
   for (int i = 0; i < 60; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));  // 1.2 s
   seen.insert(env.command().x());
   EXPECT_EQ(seen.size(), 2u) << "a new command after 0.5 s";
-  // a fixed (evaluation) command never changes
-  env.reset(tile, 3, Eigen::Vector3d(1.0, 0.0, 0.0));
+  // a fixed (evaluation) command never changes without the heading hold
+  cfg.commands.heading_hold_in_evaluation = false;
+  Env fixed(robot(), cfg, 1, 0);
+  fixed.reset(tile, 3, Eigen::Vector3d(1.0, 0.0, 0.3));
+  for (int i = 0; i < 60; ++i) fixed.step(Eigen::VectorXd::Zero(kNumActions));
+  EXPECT_EQ(fixed.command(), Eigen::Vector3d(1.0, 0.0, 0.3));
+  // and with it only its yaw rate does
+  env.reset(tile, 3, Eigen::Vector3d(1.0, 0.2, 0.3));
   for (int i = 0; i < 60; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));
-  EXPECT_EQ(env.command(), Eigen::Vector3d(1.0, 0.0, 0.0));
+  EXPECT_EQ(env.command().head<2>(), Eigen::Vector2d(1.0, 0.2));
+  EXPECT_NE(env.command().z(), 0.3);
+}
+
+// The same tile with the robot started at another yaw (the heading hold steers back to +x).
+TerrainTile with_start_yaw(const TerrainTile& tile, double yaw_rad) {
+  auto mesh = std::make_shared<TerrainMesh>(*tile.mesh);
+  mesh->meta.start.yaw = yaw_rad;
+  TerrainTile t = tile;
+  t.mesh = mesh;
+  return t;
+}
+
+TEST(Env, TheHeadingHoldTurnsTheYawRateCommandTowardTheTrackAxis) {
+  const TerrainTile flat = make_tile(TerrainType::kSlope, 0);
+  EnvConfig cfg = quiet_config();
+  cfg.commands.heading_gain_per_s = 0.5;
+  cfg.commands.yaw_rate_radps = Range{-1.0, 0.8};
+  Env env(robot(), cfg, 1, 0);
+  // gain x (0 - yaw), wrapped to (-pi, pi], clipped to the yaw-rate range
+  const struct { double start_yaw, expected; } cases[] = {
+      {0.6, -0.3},                  // turned left of +x: turn right
+      {-0.4, 0.2},                  // turned right: turn left
+      {2.0 * M_PI - 0.2, 0.1},      // the same as -0.2 rad
+      {3.0, -1.0},                  // 1.5 rad/s wanted, clipped to the range's low end
+      {-3.0, 0.8},                  // and to its high end
+  };
+  for (const auto& c : cases) {
+    env.reset(with_start_yaw(flat, c.start_yaw), 0, Eigen::Vector3d(0.5, 0.0, 0.0));
+    EXPECT_NEAR(env.command().z(), c.expected, 1e-6) << "start yaw " << c.start_yaw;
+    EXPECT_EQ(env.command().x(), 0.5);
+  }
+  // recomputed from the yaw every step: the observation carries it
+  env.reset(with_start_yaw(flat, 0.6), 0, Eigen::Vector3d(0.5, 0.0, 0.0));
+  for (int i = 0; i < 25; ++i) {
+    env.step(Eigen::VectorXd::Zero(kNumActions));
+    const double wanted = std::clamp(-0.5 * std::remainder(env.state().yaw(), 2.0 * M_PI), -1.0, 0.8);
+    ASSERT_NEAR(env.command().z(), wanted, 1e-9) << "step " << i;
+  }
+  Observation obs;
+  obs.allocate(1, field_bit(ObsField::kCommand));
+  env.write_observation(field_bit(ObsField::kCommand), 0, &obs);
+  EXPECT_FLOAT_EQ(obs.command.data[2], static_cast<float>(env.command().z()));
+}
+
+TEST(Env, AShareOfDrawnCommandsHoldsTheHeadingAndNoShareLeavesTheDrawsAsTheyWere) {
+  const TerrainTile turned = with_start_yaw(make_tile(TerrainType::kSlope, 0), 0.6);
+  EnvConfig paper = quiet_config();
+  EnvConfig half = paper;
+  half.commands.heading_hold_fraction = 0.5;
+  EnvConfig all = paper;
+  all.commands.heading_hold_fraction = 1.0;
+  Env env_paper(robot(), paper, 1, 0), env_half(robot(), half, 1, 0), env_all(robot(), all, 1, 0);
+  int held = 0;
+  const int episodes = 40;
+  for (int e = 0; e < episodes; ++e) {
+    env_paper.reset(turned, static_cast<std::uint64_t>(e));
+    env_half.reset(turned, static_cast<std::uint64_t>(e));
+    env_all.reset(turned, static_cast<std::uint64_t>(e));
+    // the velocities come first from the same stream: one draw more changes none of them
+    EXPECT_EQ(env_half.command().head<2>(), env_paper.command().head<2>());
+    EXPECT_EQ(env_all.command().head<2>(), env_paper.command().head<2>());
+    EXPECT_NEAR(env_all.command().z(), -0.3, 1e-6);
+    const bool is_held = std::abs(env_half.command().z() + 0.3) < 1e-6;
+    if (!is_held) {
+      EXPECT_EQ(env_half.command().z(), env_paper.command().z());
+    }
+    held += is_held;
+  }
+  EXPECT_GT(held, episodes / 4);
+  EXPECT_LT(held, 3 * episodes / 4);
 }
 
 }  // namespace
