@@ -86,6 +86,16 @@ std::filesystem::path protocols_dir() {
   return std::filesystem::path(UNIPOINT_PROTOCOLS_DIR);
 }
 
+std::string protocol_file_for_manifest(const std::filesystem::path& source) {
+  std::error_code ec;
+  const auto file = std::filesystem::weakly_canonical(source, ec);
+  const auto shipped = std::filesystem::weakly_canonical(protocols_dir(), ec);
+  if (!ec && file.parent_path() == shipped) {
+    return (std::filesystem::path("benchmarks") / "protocols" / file.filename()).string();
+  }
+  return source.string();
+}
+
 Protocol load_protocol(const std::string& name_or_path) {
   std::filesystem::path path(name_or_path);
   if (!std::filesystem::exists(path)) {

@@ -54,6 +54,9 @@ Protocol read_protocol(const ConfigNode& root);
 
 // The folder of the shipped protocols.
 std::filesystem::path protocols_dir();
+// How a manifest names a protocol file: a shipped one relative to the repository root
+// ("benchmarks/protocols/quick.yaml", the same on every checkout), any other as given.
+std::string protocol_file_for_manifest(const std::filesystem::path& source);
 
 // Every episode of the protocol, in canonical order (method, condition, terrain, level, seed,
 // env, rollout), with its seed; with settings, (method, condition, setting, seed, env, rollout)

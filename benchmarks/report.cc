@@ -135,7 +135,7 @@ void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
   char when[32];
   std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
   nlohmann::json m = {
-      {"protocol", {{"name", protocol.name}, {"file", protocol.source.string()},
+      {"protocol", {{"name", protocol.name}, {"file", protocol_file_for_manifest(protocol.source)},
                     {"fingerprint", fingerprint}, {"run_seed", protocol.run_seed},
                     {"terrains", protocol.terrains}, {"levels", protocol.levels},
                     {"conditions", conditions}, {"training_seeds", protocol.training_seeds},

@@ -92,5 +92,15 @@ TEST(Protocol, ShippedProtocolsLoad) {
   }(), HasSubstr("shipped: "));
 }
 
+TEST(Protocol, AManifestNamesAShippedProtocolRelativeToTheRepositoryAndAnyOtherAsGiven) {
+  // by name, and by a path that walks out of the folder and back in: the same file
+  EXPECT_EQ(protocol_file_for_manifest(load_protocol("quick").source), "benchmarks/protocols/quick.yaml");
+  EXPECT_EQ(protocol_file_for_manifest(protocols_dir() / ".." / "protocols" / "levels.yaml"),
+            "benchmarks/protocols/levels.yaml");
+  // a user's own file keeps the path it was given
+  EXPECT_EQ(protocol_file_for_manifest("/tmp/mine/quick.yaml"), "/tmp/mine/quick.yaml");
+  EXPECT_EQ(protocol_file_for_manifest("mine.yaml"), "mine.yaml");
+}
+
 }  // namespace
 }  // namespace unipoint
