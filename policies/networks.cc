@@ -382,6 +382,7 @@ void copy_named(To to_all, const From& from_all, const char* who, const char* wh
 }
 
 bool is_new_never(const std::string&) { return false; }
+bool widen_never(const std::string&, torch::Tensor&, const torch::Tensor&) { return false; }
 
 }  // namespace
 
@@ -436,8 +437,7 @@ void copy_blind_into_perceptive(const ActorCriticImpl& blind, ActorCriticImpl* d
                return true;
              },
              is_perception);
-  copy_named(dst->named_buffers(), blind.named_buffers(), who, "buffer",
-             [](const std::string&, torch::Tensor&, const torch::Tensor&) { return false; }, is_perception);
+  copy_named(dst->named_buffers(), blind.named_buffers(), who, "buffer", widen_never, is_perception);
 }
 
 ActorCritic make_actor_critic(const NetworkConfig& config, std::uint64_t seed) {

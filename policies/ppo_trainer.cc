@@ -740,24 +740,29 @@ class Trainer {
       net_->load(model);
       return;
     }
-    // the source's own network, then (if it had none) the clock added, then (if it was blind)
-    // the perception added
+    // the source's own network, then (if it had none) the clock added, into this run's network
+    // or, when the kind changes too, into a clocked network of the source's kind; then (if it was
+    // blind) the perception added
     NetworkConfig as_saved = config_.network;
     as_saved.kind = source_kind;
     as_saved.gait_clock = source_clock;
     nets::ActorCritic source = nets::make_actor_critic(as_saved, config_.seed);
     source->load(model);
-    if (adds_clock && source_kind == config_.network.kind) {
-      nets::copy_adding_gait_clock(*source, net_);
-    } else if (adds_clock) {
-      NetworkConfig clocked = as_saved;
-      clocked.gait_clock = true;
-      nets::ActorCritic widened = nets::make_actor_critic(clocked, config_.seed);
-      nets::copy_adding_gait_clock(*source, widened.get());
-      nets::copy_blind_into_perceptive(*widened, net_);
-    } else {
-      nets::copy_blind_into_perceptive(*source, net_);
+    const bool changes_kind = source_kind != config_.network.kind;
+    const nets::ActorCriticImpl* copied = source.get();
+    nets::ActorCritic clocked_source{nullptr};
+    if (adds_clock) {
+      nets::ActorCriticImpl* target = net_;
+      if (changes_kind) {
+        NetworkConfig clocked = as_saved;
+        clocked.gait_clock = true;
+        clocked_source = nets::make_actor_critic(clocked, config_.seed);
+        target = clocked_source.get();
+      }
+      nets::copy_adding_gait_clock(*copied, target);
+      copied = target;
     }
+    if (changes_kind) nets::copy_blind_into_perceptive(*copied, net_);
     RunningStats saved;
     stats_from_json(st.at("proprio_stats"), &saved);
     if (!adds_clock) {

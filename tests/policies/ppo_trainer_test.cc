@@ -300,6 +300,15 @@ TEST(PpoTrainer, APerceptiveRunCanBeWarmStartedFromABlindOneAndActsAsItDid) {
   // one update at a learning rate of 1e-9 has not yet made it read the height map
   EXPECT_LT(max_abs_difference(outputs(warm / "policy.ckpt", NetworkKind::kHeightSampling, 9), o_warm, n_actions),
             1e-4);
+  // the gait clock can be added on the way (the unclocked blind run into a clocked height one):
+  // its columns start at zero too, so it still acts as the source did
+  TrainConfig clocked = c;
+  clocked.network.gait_clock = true;
+  const auto warm_clocked = fresh_dir("perceptive_warm_clocked");
+  train(clocked, warm_clocked, false, source);
+  const double clocked_d =
+      max_abs_difference(outputs(warm_clocked / "policy.ckpt", NetworkKind::kHeightSampling), o_src, n_actions);
+  EXPECT_LT(clocked_d, 0.2 * cold_d) << clocked_d << " vs " << cold_d;
   // its card names the source and its kind, and it resumes like any other run
   EXPECT_NE(read_file(warm / "training_card.md").find("`" + source.string() + "` (blind, 4 iterations"),
             std::string::npos);
