@@ -207,6 +207,8 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   state_.tau_driven = Eigen::VectorXd::Zero(na);
   capture_state();
   prev_sole_velocity_W_.assign(a.foot_bodies.size(), Eigen::Vector3d::Zero());
+  yaw_rate_window_.clear();
+  yaw_rate_next_ = 0;
   delayed_state_ = state_;
   stats_ = EpisodeStats{};
   stats_.start_x = state_.X_WB.translation().x();
@@ -375,6 +377,16 @@ StepResult Env::step(const Eigen::VectorXd& action) {
   proprio_history_.push_back(frame);
 
   // rewards
+  const auto window_steps = static_cast<std::size_t>(
+      std::lround(config_.rewards.yaw_rate_window_s / config_.control_dt_s()));
+  if (window_steps > 0) {
+    if (yaw_rate_window_.size() < window_steps) {
+      yaw_rate_window_.push_back(state_.w_WB_W.z());
+    } else {
+      yaw_rate_window_[yaw_rate_next_] = state_.w_WB_W.z();
+    }
+    yaw_rate_next_ = (yaw_rate_next_ + 1) % window_steps;
+  }
   StepResult out;
   const RewardInputs in = reward_inputs(action);
   out.reward = compute_rewards(config_.rewards, in);
@@ -433,6 +445,11 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
   const TerrainPlane plane = fit_terrain_plane(scan_points_, tile_.mesh->meta.start.z);
   in.base_velocity_W = state_.v_WB_W;
   in.base_yaw_rate_radps = state_.w_WB_W.z();
+  if (!yaw_rate_window_.empty()) {
+    double sum = 0;
+    for (double w : yaw_rate_window_) sum += w;
+    in.base_yaw_rate_radps = sum / static_cast<double>(yaw_rate_window_.size());
+  }
   if (config_.rewards.slope_aligned_velocity) {
     in.command_velocity_W = slope_aligned_command_W(plane, yaw, command_.x(), command_.y());
   } else {

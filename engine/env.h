@@ -113,6 +113,9 @@ class Env {
   Eigen::Vector3d command_ = Eigen::Vector3d::Zero();
   bool command_fixed_ = false;
   bool heading_hold_ = false;  // this command's yaw rate holds the track heading
+  // the base's world-z yaw rate at the last control steps (rewards.yaw_rate_window_s), a ring
+  std::vector<double> yaw_rate_window_;
+  std::size_t yaw_rate_next_ = 0;
   int obs_delay_substeps_ = 0;
   long substep_ = 0;
 

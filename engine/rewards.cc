@@ -29,6 +29,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   }
   r.read("sigma_v_mps", &p.sigma_v_mps);
   r.read("sigma_w_radps", &p.sigma_w_radps);
+  r.read("yaw_rate_window_s", &p.yaw_rate_window_s);
   r.read("sigma_g", &p.sigma_g);
   r.read("sigma_h_m", &p.sigma_h_m);
   r.read("base_height_target_m", &p.base_height_target_m);
@@ -54,6 +55,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
   for (double s : {p.sigma_v_mps, p.sigma_w_radps, p.sigma_g, p.sigma_h_m}) {
     if (!(s > 0)) node.fail("reward bandwidths (sigma_*) must be positive");
   }
+  if (!(p.yaw_rate_window_s >= 0 && std::isfinite(p.yaw_rate_window_s)))
+    node.fail_key("yaw_rate_window_s", "expected a window >= 0 s (0: each step's own yaw rate)");
   if (!(p.feet_air_time_cap_s > 0)) node.fail_key("feet_air_time_cap_s", "expected a positive cap (s)");
   if (!(p.gait_stance_fraction >= 0.5 && p.gait_stance_fraction < 1.0))
     node.fail_key("gait_stance_fraction", "expected a fraction of the period in [0.5, 1)");

@@ -63,6 +63,14 @@ struct RewardParams {
                                                 -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
+  // The yaw-rate term compares the command with the base's yaw rate averaged over this window
+  // (the control steps of the last window_s, fewer at an episode's start); 0, the paper's form,
+  // takes each step's own rate. Why a window: a stepping humanoid's yaw rate swings with every
+  // step (the blind_gait policy of session 7: +-1.2 rad/s rms around a 0.9 rad/s mean), and under
+  // that swing the instantaneous Gaussian pays nearly the same for walking in circles (0.39 at a
+  // zero command) as for walking straight, while averaged over one gait period it pays 0.12 for
+  // the circles. Training's gait configs set the gait period, 0.8 s.
+  double yaw_rate_window_s = 0.0;
   double sigma_g = 1.0;
   double sigma_h_m = 0.45;
   double base_height_target_m = 0.885;
@@ -106,7 +114,7 @@ struct FootRewardInputs {
 
 struct RewardInputs {
   Eigen::Vector3d base_velocity_W = Eigen::Vector3d::Zero();
-  double base_yaw_rate_radps = 0.0;  // world z angular velocity
+  double base_yaw_rate_radps = 0.0;  // world z angular velocity (averaged: yaw_rate_window_s)
   Eigen::Vector3d command_velocity_W = Eigen::Vector3d::Zero();  // v* (slope-aligned or not)
   double command_speed_mps = 0.0;    // |(v_x, v_y) command|, for v_co
   double command_yaw_rate_radps = 0.0;

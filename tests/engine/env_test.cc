@@ -246,6 +246,46 @@ TEST(Env, TheHeadingHoldTurnsTheYawRateCommandTowardTheTrackAxis) {
   EXPECT_FLOAT_EQ(obs.command.data[2], static_cast<float>(env.command().z()));
 }
 
+TEST(Env, TheYawRateTermCanTrackTheYawRateAveragedOverAWindow) {
+  const TerrainTile flat = make_tile(TerrainType::kSlope, 0);
+  EnvConfig instant = quiet_config();
+  instant.commands.heading_hold_in_evaluation = false;
+  EnvConfig windowed = instant;
+  windowed.rewards.yaw_rate_window_s = 0.4;  // 20 control steps
+  const double s2 = instant.rewards.sigma_w_radps * instant.rewards.sigma_w_radps;
+  const double command = 0.2;
+  Env a(robot(), instant, 1, 0), b(robot(), windowed, 1, 0);
+  a.reset(flat, 0, Eigen::Vector3d(0.5, 0.0, command));
+  b.reset(flat, 0, Eigen::Vector3d(0.5, 0.0, command));
+  std::vector<double> rates;
+  double largest_difference = 0;
+  for (int k = 0; k < 60; ++k) {
+    // the legs swing the base about z: hip yaw and roll one way and then the other
+    Eigen::VectorXd action = Eigen::VectorXd::Zero(kNumActions);
+    for (int i = 0; i < kNumActions; ++i) action(i) = 0.6 * std::sin(0.3 * k + i);
+    const StepResult ra = a.step(action), rb = b.step(action);
+    ASSERT_EQ(a.state().w_WB_W, b.state().w_WB_W) << "the window changes the reward, not the physics";
+    const double w = b.state().w_WB_W.z();
+    rates.push_back(w);
+    const std::size_t n = std::min<std::size_t>(rates.size(), 20);
+    double mean = 0;
+    for (std::size_t j = rates.size() - n; j < rates.size(); ++j) mean += rates[j];
+    mean /= static_cast<double>(n);
+    const double term_a = ra.reward.term[static_cast<int>(RewardTerm::kYawRate)];
+    const double term_b = rb.reward.term[static_cast<int>(RewardTerm::kYawRate)];
+    ASSERT_NEAR(term_a, std::exp(-(w - command) * (w - command) / s2), 1e-12) << k;
+    ASSERT_NEAR(term_b, std::exp(-(mean - command) * (mean - command) / s2), 1e-12) << k;
+    largest_difference = std::max(largest_difference, std::abs(term_a - term_b));
+  }
+  EXPECT_GT(largest_difference, 1e-3) << "the legs did not turn the base";
+  // the window restarts with the episode
+  b.reset(flat, 1, Eigen::Vector3d(0.5, 0.0, command));
+  const StepResult first = b.step(Eigen::VectorXd::Zero(kNumActions));
+  const double w = b.state().w_WB_W.z();
+  EXPECT_NEAR(first.reward.term[static_cast<int>(RewardTerm::kYawRate)],
+              std::exp(-(w - command) * (w - command) / s2), 1e-12);
+}
+
 TEST(Env, AShareOfDrawnCommandsHoldsTheHeadingAndNoShareLeavesTheDrawsAsTheyWere) {
   const TerrainTile turned = with_start_yaw(make_tile(TerrainType::kSlope, 0), 0.6);
   EnvConfig paper = quiet_config();

@@ -175,6 +175,17 @@ TEST(Rewards, FeetAirTimePaysSingleStanceUnderAMovingCommandOnly) {
   EXPECT_THROW(read_reward_params(ConfigNode::parse("feet_air_time_cap_s: 0\n", "r.yaml")), std::exception);
 }
 
+TEST(Rewards, TheYawRateWindowIsReadAndANegativeOneIsRefusedByName) {
+  EXPECT_EQ(RewardParams{}.yaw_rate_window_s, 0.0) << "the paper's instantaneous form by default";
+  EXPECT_EQ(read_reward_params(ConfigNode::parse("yaw_rate_window_s: 0.8\n", "r.yaml")).yaw_rate_window_s, 0.8);
+  try {
+    read_reward_params(ConfigNode::parse("yaw_rate_window_s: -0.1\n", "r.yaml"));
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("yaw_rate_window_s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Rewards, GaitContactCountsFeetMatchingTheClocksSchedule) {
   RewardParams p;  // stance fraction 0.6: foot 0 down for phase < 0.6, foot 1 for phase in [0.5, 1.1)
   EXPECT_TRUE(gait_stance_scheduled(p, 0, 0.1, 0.5));
