@@ -1,12 +1,14 @@
 // `unipoint render`: one evaluation episode of a policy on one tile, rendered off-screen to MP4
-// (or a PNG still). The episode is episode (T, L, seed 0, env 0, rollout 0) of
-// `unipoint bench --seed S` under the nominal condition, so a video shows exactly what a
-// benchmark run scored.
+// (or a PNG still), and/or its path as CSV (--trajectory). The episode is episode (T, L, seed 0,
+// env 0, rollout 0) of `unipoint bench --seed S` under the nominal condition, so a video shows
+// exactly what a benchmark run scored.
 
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "benchmarks/cli/command_registry.h"
+#include "benchmarks/episode_trajectory.h"
 #include "benchmarks/episode_video.h"
 #include "terrains/terrain_types.h"
 
@@ -25,6 +27,7 @@ struct RenderArgs {
   int width = 640, height = 480, fps = 25, crf = 23;
   double still_time = 1.0;
   std::string out;
+  std::string trajectory;
 };
 
 // the method's name in the text strip: a built-in network's own name, else the file's stem
@@ -69,8 +72,23 @@ void run_render(const RenderArgs& a) {
   const auto shared = make_env_runner_shared(p, env);
   EnvEpisodeRunner runner(shared, 0);
   const EpisodeSpec spec = plan_episodes(p).front();
+  if (a.out.empty() && a.trajectory.empty()) {
+    throw std::runtime_error("render: nothing to write: give --out FILE.mp4|FILE.png and/or --trajectory FILE.csv");
+  }
   const std::filesystem::path out(a.out);
-  if (out.extension() == ".mp4") {
+  if (!a.trajectory.empty()) {
+    // a pass without pictures: the same episode bit for bit (observers only read)
+    TrajectoryRecorder trajectory;
+    const EpisodeRecord rec = runner.run_observed(spec, trajectory.observer());
+    trajectory.write_csv(a.trajectory);
+    o.outcome = rec.outcome;
+    std::cerr << "render: " << p.methods[0].name << " on " << a.type << " level " << a.level
+              << " seed " << a.seed << ": " << to_string(rec.outcome) << " after " << rec.duration_s
+              << " s, " << rec.distance_m << " m along the track; " << trajectory.rows().size()
+              << " trajectory rows\n";
+    std::cout << a.trajectory << "\n";
+    if (a.out.empty()) return;
+  } else if (out.extension() == ".mp4") {
     // a first pass without pictures gives the outcome for the text strip from the first frame
     o.outcome = runner.run(spec).outcome;
   }
@@ -105,7 +123,10 @@ CommandRegistrar render_registrar(40, "render", [](CLI::App& app) {
   sub->add_option("--crf", a->crf, "H.264 quality (0 lossless .. 51)")->capture_default_str();
   sub->add_option("--time", a->still_time, "PNG: simulated time of the still (s)")
       ->capture_default_str();
-  sub->add_option("--out", a->out, "Output FILE.mp4 or FILE.png")->required();
+  sub->add_option("--out", a->out, "Output FILE.mp4 or FILE.png");
+  sub->add_option("--trajectory", a->trajectory,
+                  "Also (or only) write the episode's path as CSV: a row per control step with the "
+                  "base position, yaw and velocity (world frame) and the command");
   sub->callback([a] { run_render(*a); });
 });
 

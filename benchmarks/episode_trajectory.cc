@@ -1,0 +1,46 @@
+#include "benchmarks/episode_trajectory.h"
+
+#include "benchmarks/number_format.h"
+#include "core/atomic_file.h"
+
+namespace unipoint {
+
+EpisodeObserver TrajectoryRecorder::observer() {
+  rows_.clear();
+  return [this](const EpisodeStepView& v) {
+    const RobotState& s = v.env.state();
+    TrajectoryRow r;
+    r.time_s = s.time_s;
+    r.base_W = s.X_WB.translation();
+    r.yaw_rad = s.yaw();
+    r.velocity_W = s.v_WB_W;
+    r.yaw_rate_radps = s.w_WB_W.z();
+    r.command = v.env.command();
+    rows_.push_back(r);
+  };
+}
+
+std::string TrajectoryRecorder::csv() const {
+  std::string out =
+      "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,"
+      "command_yaw_rate_radps\n";
+  for (const TrajectoryRow& r : rows_) {
+    const double values[] = {r.time_s,       r.base_W.x(),     r.base_W.y(),     r.base_W.z(),
+                             r.yaw_rad,      r.velocity_W.x(), r.velocity_W.y(), r.yaw_rate_radps,
+                             r.command.x(),  r.command.y(),    r.command.z()};
+    bool first = true;
+    for (double x : values) {
+      if (!first) out += ',';
+      out += format_fixed(x, 6);
+      first = false;
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+void TrajectoryRecorder::write_csv(const std::filesystem::path& path) const {
+  write_file_atomic(path, csv());
+}
+
+}  // namespace unipoint
