@@ -13,7 +13,8 @@ import csv
 import math
 import sys
 
-MEANS = [("lin_vel_xy", "reward_lin_vel_xy"), ("gait_contact", "reward_gait_contact"),
+MEANS = [("lin_vel_xy", "reward_lin_vel_xy"), ("yaw_rate", "reward_yaw_rate"),
+         ("level", "mean_level"), ("gait_contact", "reward_gait_contact"),
          ("air_time", "reward_feet_air_time"), ("joint_ref", "reward_gait_joint_reference"),
          ("std", "action_std"), ("lr", "learning_rate"), ("steps/s", "train_steps_per_s")]
 WEIGHTED = [("falls", "fall_rate"), ("length_s", "mean_episode_length_s")]
