@@ -54,10 +54,10 @@ EnvConfig read_env_config(const ConfigNode& node) {
     o.read("heading_hold_in_evaluation", &c.commands.heading_hold_in_evaluation);
     o.read("heading_hold_fraction", &c.commands.heading_hold_fraction);
     if (!(c.commands.heading_gain_per_s >= 0.0)) {
-      o.child("heading_gain_per_s")->fail("expected a gain >= 0 (1/s)");
+      n->fail_key("heading_gain_per_s", "expected a gain >= 0 (1/s)");
     }
     if (!(c.commands.heading_hold_fraction >= 0.0 && c.commands.heading_hold_fraction <= 1.0)) {
-      o.child("heading_hold_fraction")->fail("expected a share in [0, 1]");
+      n->fail_key("heading_hold_fraction", "expected a share in [0, 1]");
     }
     o.finish();
   }

@@ -286,6 +286,27 @@ TEST(Env, TheYawRateTermCanTrackTheYawRateAveragedOverAWindow) {
               std::exp(-(w - command) * (w - command) / s2), 1e-12);
 }
 
+TEST(Env, TheHeadingHoldIsConfiguredUnderCommandsAndBadValuesAreRefusedByName) {
+  const EnvConfig c = read_env_config(ConfigNode::parse(
+      "commands: {heading_hold_fraction: 0.5, heading_gain_per_s: 0.8, heading_hold_in_evaluation: false}\n",
+      "env.yaml"));
+  EXPECT_EQ(c.commands.heading_hold_fraction, 0.5);
+  EXPECT_EQ(c.commands.heading_gain_per_s, 0.8);
+  EXPECT_FALSE(c.commands.heading_hold_in_evaluation);
+  EXPECT_EQ(EnvConfig{}.commands.heading_hold_fraction, 0.0) << "the paper draws every yaw rate";
+  for (const char* bad : {"commands: {heading_hold_fraction: 1.5}\n", "commands: {heading_gain_per_s: -1}\n"}) {
+    try {
+      read_env_config(ConfigNode::parse(bad, "env.yaml"));
+      ADD_FAILURE() << "expected an error for " << bad;
+    } catch (const ConfigError& e) {
+      const std::string key = std::string(bad).find("fraction") != std::string::npos ? "heading_hold_fraction"
+                                                                                      : "heading_gain_per_s";
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("env.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Env, AShareOfDrawnCommandsHoldsTheHeadingAndNoShareLeavesTheDrawsAsTheyWere) {
   const TerrainTile turned = with_start_yaw(make_tile(TerrainType::kSlope, 0), 0.6);
   EnvConfig paper = quiet_config();
