@@ -2,7 +2,7 @@
 # btMultiBody builder, PD actuators with torque-speed limits and domain-randomization hooks.
 unipoint_library(unipoint_robots
   SOURCES actuator.cc domain_randomization.cc mesh_loader.cc physics_world.cc robot.cc
-          robot_config.cc robot_model.cc sim_robot.cc
+          robot_config.cc robot_model.cc sagittal_mirror.cc sim_robot.cc
   PUBLIC_DEPS unipoint_core unipoint::bullet Eigen3::Eigen
   PRIVATE_DEPS unipoint::urdfdom assimp::assimp)
 
