@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace unipoint {
 namespace {
@@ -101,6 +102,14 @@ ObservationMirror::ObservationMirror(const JointMirror& joints, int num_tokens)
   Builder action;
   action.joints(joints, true);
   action_ = action.p;
+}
+
+ObservationMirror::ObservationMirror(std::vector<SignedPermutation> fields, SignedPermutation action,
+                                     int num_tokens)
+    : fields_(std::move(fields)), action_(std::move(action)), num_tokens_(num_tokens) {
+  if (fields_.size() != static_cast<std::size_t>(kNumObsFields) || action_.size() != kNumActions)
+    throw std::invalid_argument("observation mirror: expected " + std::to_string(kNumObsFields) +
+                                " field maps and an action map of " + std::to_string(kNumActions));
 }
 
 const SignedPermutation& ObservationMirror::field(ObsField f) const {

@@ -36,6 +36,10 @@ class ObservationMirror {
  public:
   // `joints` must cover kNumActions joints; `num_tokens` is the token count N of the tokens field.
   explicit ObservationMirror(const JointMirror& joints, int num_tokens = kNumTokens);
+  // A task's own maps (a test's control task): `fields` by ObsField value (kNumObsFields of them,
+  // an empty one for a field the task does not fill), `action` over kNumActions.
+  ObservationMirror(std::vector<SignedPermutation> fields, SignedPermutation action,
+                    int num_tokens = kNumTokens);
 
   // The map of one row of field `f` (its row_size() floats).
   const SignedPermutation& field(ObsField f) const;

@@ -7,6 +7,7 @@
 
 #include "engine/vec_env.h"
 #include "policies/rollout_env.h"
+#include "robots/sagittal_mirror.h"
 
 namespace unipoint {
 
@@ -30,6 +31,10 @@ class HumanoidRolloutEnv final : public RolloutEnv {
   bool forward_command(int i) const override { return venv_->env(i).command().x() > 0; }
   const EpisodeStats& last_episode(int i) const override { return venv_->last_episode(i); }
   const TerrainCurriculum& curriculum() const override { return venv_->curriculum(); }
+  // The robot's sagittal mirror (robots/sagittal_mirror.h, engine/observation_mirror.h).
+  ObservationMirror mirror(int num_tokens) const override {
+    return ObservationMirror(sagittal_mirror(*robot_), num_tokens);
+  }
 
  private:
   std::shared_ptr<const RobotAsset> robot_;

@@ -29,6 +29,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -39,6 +40,7 @@
 #include "core/progress.h"
 #include "core/random_stream.h"
 #include "core/version.h"
+#include "engine/observation_mirror.h"
 #include "engine/vec_env.h"
 #include "policies/gae.h"
 #include "policies/humanoid_rollout_env.h"
@@ -91,6 +93,30 @@ struct Rollout {
   std::vector<float> rewards, values_flat;
   std::vector<std::uint8_t> done;
   std::array<double, kNumRewardTerms> reward_terms{};  // sum over steps and envs
+};
+
+// The task's mirror maps (ObservationMirror) as index and sign tensors, applied to [B, ...] batches.
+struct TorchMirror {
+  std::array<torch::Tensor, kNumObsFields> source, sign;  // per field row; undefined when not stored
+  torch::Tensor action_source, action_sign;
+
+  TorchMirror(const ObservationMirror& m, ObsFieldMask fields) {
+    for (int f = 0; f < kNumObsFields; ++f) {
+      if (!(fields & (1u << f))) continue;
+      const SignedPermutation& p = m.field(static_cast<ObsField>(f));
+      source[static_cast<std::size_t>(f)] = torch::tensor(p.source, torch::kLong);
+      sign[static_cast<std::size_t>(f)] = torch::tensor(p.sign, torch::kFloat32);
+    }
+    action_source = torch::tensor(m.action().source, torch::kLong);
+    action_sign = torch::tensor(m.action().sign, torch::kFloat32);
+  }
+  static torch::Tensor apply(const torch::Tensor& x, const torch::Tensor& source, const torch::Tensor& sign) {
+    return x.reshape({x.size(0), -1}).index_select(1, source).mul(sign).reshape(x.sizes());
+  }
+  torch::Tensor field(ObsField f, const torch::Tensor& x) const {
+    return apply(x, source[static_cast<std::size_t>(f)], sign[static_cast<std::size_t>(f)]);
+  }
+  torch::Tensor action(const torch::Tensor& a) const { return apply(a, action_source, action_sign); }
 };
 
 std::vector<float> to_vector(const torch::Tensor& t) {
@@ -159,13 +185,13 @@ std::vector<std::string> log_columns() {
     c.push_back(s);
   for (TerrainType t : kAllTerrainTypes) c.push_back("level_" + std::string(terrain_type_name(t)));
   for (const char* s : {"mean_level", "surrogate_loss", "value_loss", "entropy", "approx_kl",
-                        "clip_fraction", "learning_rate", "action_std"})
+                        "clip_fraction", "learning_rate", "action_std", "symmetry_loss"})
     c.push_back(s);
   return c;
 }
 
 struct UpdateStats {
-  double surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0;
+  double surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
 };
 
 class Trainer {
@@ -198,6 +224,14 @@ class Trainer {
     privileged_stats_ = RunningStats(kPrivilegedDim);
     num_tokens_ = network_kind_info(config_.policy).num_tokens > 0
                       ? network_kind_info(config_.policy).num_tokens : kNumTokens;
+    if (config_.ppo.symmetry_loss_weight > 0) {
+      try {
+        mirror_ = std::make_unique<TorchMirror>(venv_->mirror(num_tokens_), fields_);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error("ppo.symmetry_loss_weight " + std::to_string(config_.ppo.symmetry_loss_weight) +
+                                 ": " + e.what());
+      }
+    }
   }
 
   TrainSummary run() {
@@ -427,6 +461,7 @@ class Trainer {
     row.emplace_back("clip_fraction", us.clip_fraction);
     row.emplace_back("learning_rate", learning_rate_);
     row.emplace_back("action_std", action_std(ro));
+    row.emplace_back("symmetry_loss", us.symmetry);
     return row;
   }
 
@@ -520,6 +555,16 @@ class Trainer {
         batch.returns = returns.index_select(0, idx);
         batch.advantages = advantages.index_select(0, idx);
         const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
+        torch::Tensor total = terms.total, symmetry;
+        if (mirror_) {
+          // the mirror loss: the action on the mirrored observation, mirrored back, should be the
+          // action on the observation itself
+          nets::TorchObs mirrored;
+          mirrored.batch = o.batch;
+          for (const auto& [f, t] : ro.obs) field_of(mirrored, f) = mirror_->field(f, field_of(o, f));
+          symmetry = (out.mean - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
+          total = total + ppo.symmetry_loss_weight * symmetry;
+        }
         if (ppo.schedule == LearningRateSchedule::kAdaptive) {
           // the KL over the whole minibatch (a per-sample mean, like the loss)
           std::vector<double> k{weight * terms.approx_kl};
@@ -528,14 +573,14 @@ class Trainer {
           for (auto& group : optimizer_->param_groups())
             static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
         }
-        const double loss_value = terms.total.item<double>();
+        const double loss_value = total.item<double>();
         if (!std::isfinite(loss_value))
           throw TrainingDiverged("iteration " + std::to_string(iteration_) + ", epoch " +
                                  std::to_string(epoch) + ": the loss is " + std::to_string(loss_value) +
                                  " (surrogate " + std::to_string(terms.surrogate.item<double>()) +
                                  ", value " + std::to_string(terms.value.item<double>()) + ")");
         optimizer_->zero_grad();
-        terms.total.backward();
+        total.backward();
         allreduce_gradients(weight);
         torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
         optimizer_->step();
@@ -545,14 +590,15 @@ class Trainer {
         s.entropy += weight * terms.entropy.item<double>();
         s.kl += weight * terms.approx_kl;
         s.clip_fraction += weight * clip_fraction(terms.ratio, ppo);
+        if (mirror_) s.symmetry += weight * symmetry.item<double>();
         ++updates;
       }
     }
     if (ranks_ > 1) {
-      std::vector<double> sums{s.surrogate, s.value, s.entropy, s.kl, s.clip_fraction};
+      std::vector<double> sums{s.surrogate, s.value, s.entropy, s.kl, s.clip_fraction, s.symmetry};
       sum_over_ranks(&sums);
       s.surrogate = sums[0], s.value = sums[1], s.entropy = sums[2], s.kl = sums[3];
-      s.clip_fraction = sums[4];
+      s.clip_fraction = sums[4], s.symmetry = sums[5];
     }
     net_->eval();
     for (const auto& p : net_->parameters())
@@ -564,6 +610,7 @@ class Trainer {
     s.entropy /= updates;
     s.kl /= updates;
     s.clip_fraction /= updates;
+    s.symmetry /= updates;
     return s;
   }
 
@@ -846,6 +893,7 @@ class Trainer {
   ObsFieldMask fields_ = 0;
   int num_tokens_ = kNumTokens;
   std::unique_ptr<RolloutEnv> venv_;
+  std::unique_ptr<TorchMirror> mirror_;  // set when ppo.symmetry_loss_weight > 0
   std::unique_ptr<NetworkPolicy> policy_;
   nets::ActorCriticImpl* net_ = nullptr;
   std::unique_ptr<torch::optim::Adam> optimizer_;

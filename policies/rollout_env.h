@@ -9,9 +9,11 @@
 // streams keyed by (run seed, env, episode), so restart_all() at a checkpoint plus resume_state()
 // is all an exact --resume needs.
 
+#include <stdexcept>
 #include <vector>
 
 #include "engine/observation.h"
+#include "engine/observation_mirror.h"
 #include "engine/vec_env.h"
 #include "terrains/curriculum.h"
 
@@ -44,6 +46,13 @@ class RolloutEnv {
   virtual const EpisodeStats& last_episode(int i) const = 0;
   // Terrain type and level per environment (a task without terrains keeps every level at 0).
   virtual const TerrainCurriculum& curriculum() const = 0;
+  // The task's left-right mirror of observations (with `num_tokens` tokens) and actions, for the
+  // symmetry loss (ppo.symmetry_loss_weight). A task without one, or whose robot is not
+  // symmetric, throws std::runtime_error saying why.
+  virtual ObservationMirror mirror(int num_tokens) const {
+    (void)num_tokens;
+    throw std::runtime_error("this task has no left-right mirror, so ppo.symmetry_loss_weight must be 0");
+  }
 };
 
 }  // namespace unipoint

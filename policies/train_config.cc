@@ -33,6 +33,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   r.read("normalize_advantages", &c.normalize_advantages);
   r.read("normalize_observations", &c.normalize_observations);
   r.read("normalized_clip", &c.normalized_clip);
+  r.read("symmetry_loss_weight", &c.symmetry_loss_weight);
   r.finish();
   auto check = [&](bool ok, const char* key, const char* expected) {
     if (!ok) node.fail_key(key, expected);
@@ -45,6 +46,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   check(c.minibatches >= 1, "minibatches", "expected at least 1 minibatch");
   check(c.epochs >= 1, "epochs", "expected at least 1 epoch");
   check(c.normalized_clip > 0, "normalized_clip", "expected a clip > 0");
+  check(c.symmetry_loss_weight >= 0, "symmetry_loss_weight", "expected a weight >= 0 (0: no symmetry loss)");
   return c;
 }
 

@@ -41,6 +41,12 @@ struct PpoConfig {
   // from every rollout and stored in the network (identity for an untrained one)
   bool normalize_observations = true;
   double normalized_clip = 5.0;  // normalized inputs are clamped to +-this
+  // Not in the paper (0 there: no such term). When > 0 the actor loss adds this times the mean
+  // squared difference between the policy's mean action and the mirror image of its mean action
+  // on the mirrored observation (Yu, Turk and Liu 2018's mirror loss; the maps are
+  // engine/observation_mirror.h), pulling the gait toward left-right symmetry. It costs a second
+  // actor forward and backward per minibatch.
+  double symmetry_loss_weight = 0.0;
 };
 
 struct TrainConfig {

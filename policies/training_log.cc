@@ -27,17 +27,23 @@ std::string join(const std::vector<std::string>& cells) {
   return s;
 }
 
-// For a log written before reward terms were added: where each of this build's columns sits in
-// the old header (-1: a reward term the old build did not have, whose weighted value was 0).
-// Empty when the old header is not this build's columns less some reward_* ones, in order.
-std::vector<int> reward_column_migration(const std::vector<std::string>& old_columns,
-                                         const std::vector<std::string>& columns) {
+// Columns a later build added whose value was 0 in every run before them: reward terms (their
+// weighted value) and the symmetry loss (no such loss was applied).
+bool zero_before_it_existed(const std::string& column) {
+  return column.rfind("reward_", 0) == 0 || column == "symmetry_loss";
+}
+
+// For a log written before such columns were added: where each of this build's columns sits in
+// the old header (-1: a column the old build did not have, whose value was 0). Empty when the
+// old header is not this build's columns less some of those, in order.
+std::vector<int> added_column_migration(const std::vector<std::string>& old_columns,
+                                        const std::vector<std::string>& columns) {
   std::vector<int> from;
   std::size_t next = 0;
   for (const std::string& c : columns) {
     if (next < old_columns.size() && old_columns[next] == c) {
       from.push_back(static_cast<int>(next++));
-    } else if (c.rfind("reward_", 0) == 0) {
+    } else if (zero_before_it_existed(c)) {
       from.push_back(-1);
     } else {
       return {};
@@ -65,11 +71,11 @@ TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> co
     const std::vector<std::string> old_columns = split_csv_line(first);
     std::vector<int> from;
     if (first != header) {
-      from = reward_column_migration(old_columns, columns_);
+      from = added_column_migration(old_columns, columns_);
       if (from.empty())
         throw std::runtime_error("training log '" + path_.string() +
                                  "': its header differs from this build's columns by more than "
-                                 "added reward terms (a log of another version); move it away or "
+                                 "added reward terms and the symmetry loss (a log of another version); move it away or "
                                  "start a new run folder");
     }
     std::string kept = header + "\n";

@@ -8,13 +8,14 @@
 // max_force_n; a linear drag (drag_per_s) keeps speeds bounded. The reward of a step is
 // -|x - g| dt (m s), so an episode's return is minus the integral of the distance to the target;
 // an episode ends by time-out only. The observation is (x, v, g) in the first three entries of
-// each environment's proprio history, every other entry 0.
+// each environment's proprio history, every other entry 0. Its mirror is x -> -x.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/random_stream.h"
@@ -33,6 +34,7 @@ struct PointMassConfig {
   double max_force_n = 4.0;       // on 1 kg
   double drag_per_s = 2.0;        // dv/dt = F - drag v
   double start_range_m = 1.0;     // x and g uniform in [-range, range]
+  bool positive_half = false;     // x and g uniform in [0, range]: the task's mirror is never seen
   double reached_m = 0.1;         // an episode ending this close counts as crossed_goal
 };
 
@@ -124,6 +126,25 @@ class PointMassEnv final : public RolloutEnv {
     return last_.at(static_cast<std::size_t>(i));
   }
   const TerrainCurriculum& curriculum() const override { return curriculum_; }
+  // The task is symmetric under x -> -x: position, velocity, target and force flip sign.
+  ObservationMirror mirror(int num_tokens) const override {
+    std::vector<SignedPermutation> fields(kNumObsFields);
+    auto identity = [](std::int64_t n) {
+      SignedPermutation p;
+      for (std::int64_t k = 0; k < n; ++k) {
+        p.source.push_back(k);
+        p.sign.push_back(1.0f);
+      }
+      return p;
+    };
+    fields[static_cast<std::size_t>(ObsField::kProprioHistory)] = identity(kProprioHistory * kProprioDim);
+    for (int k = 0; k < 3; ++k) fields[static_cast<std::size_t>(ObsField::kProprioHistory)].sign[static_cast<std::size_t>(k)] = -1.0f;
+    fields[static_cast<std::size_t>(ObsField::kCommand)] = identity(3);
+    fields[static_cast<std::size_t>(ObsField::kPrivileged)] = identity(kPrivilegedDim);
+    SignedPermutation action = identity(kNumActions);
+    action.sign[0] = -1.0f;
+    return ObservationMirror(std::move(fields), std::move(action), num_tokens);
+  }
   // |x - g| at the end of environment i's most recently finished episode.
   double last_final_distance_m(int i) const { return last_distance_m_.at(static_cast<std::size_t>(i)); }
 
@@ -136,8 +157,9 @@ class PointMassEnv final : public RolloutEnv {
   // Episode k of environment i draws from the stream (seed, i, k), as VecEnv's do.
   void start_episode(std::size_t i) {
     RandomEngine rng = make_stream(c_.seed, i, episode_[i], StreamPurpose::kReset);
-    x_[i] = uniform(rng, -c_.start_range_m, c_.start_range_m);
-    goal_[i] = uniform(rng, -c_.start_range_m, c_.start_range_m);
+    const double lo = c_.positive_half ? 0.0 : -c_.start_range_m;
+    x_[i] = uniform(rng, lo, c_.start_range_m);
+    goal_[i] = uniform(rng, lo, c_.start_range_m);
     v_[i] = 0.0;
     steps_[i] = 0;
     return_[i] = 0.0;

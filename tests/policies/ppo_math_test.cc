@@ -108,7 +108,7 @@ TEST(TrainingLog, ResumeDropsLaterRowsAndATornLine) {
   EXPECT_THROW(TrainingLog(path, cols, 3).append({{"iteration", 4}}), std::logic_error);
 }
 
-TEST(TrainingLog, ALogFromBeforeAddedRewardTermsIsMigratedOnResume) {
+TEST(TrainingLog, ALogFromBeforeAddedRewardTermsOrTheSymmetryLossIsMigratedOnResume) {
   const auto dir = std::filesystem::temp_directory_path() / "unipoint_training_log_migration";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -128,6 +128,13 @@ TEST(TrainingLog, ALogFromBeforeAddedRewardTermsIsMigratedOnResume) {
   write_file_atomic(path, "iteration,episodes,reward_a\n0,1,2\n");
   EXPECT_THROW(TrainingLog(path, {"iteration", "reward_a", "episodes"}, 0), std::runtime_error);
   EXPECT_EQ(read_file(path), "iteration,episodes,reward_a\n0,1,2\n");  // and left as it was
+  // the symmetry loss column came later too: the runs before it applied none
+  write_file_atomic(path, "iteration,action_std\n0,0.3\n");
+  {
+    TrainingLog log(path, {"iteration", "action_std", "symmetry_loss"}, 0);
+    log.append({{"iteration", 1}, {"action_std", 0.25}, {"symmetry_loss", 0.5}});
+  }
+  EXPECT_EQ(read_file(path), "iteration,action_std,symmetry_loss\n0,0.3,0\n1,0.25,0.5\n");
 }
 
 TEST(TrainingLog, NumbersRoundTripAFloat) {

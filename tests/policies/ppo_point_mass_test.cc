@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "policies/network_policy.h"
 #include "policies/ppo_trainer.h"
@@ -53,6 +54,36 @@ Evaluation evaluate(Policy* policy) {
   return e;
 }
 
+TrainConfig point_mass_config(int iterations) {
+  TrainConfig c = default_train_config(NetworkKind::kBlind);  // the paper's PPO, fixed rate 3e-4
+  c.seed = 3;
+  c.num_envs = 32;
+  c.threads = 1;
+  c.iterations = iterations;
+  c.checkpoint_every = c.iterations;
+  // one rollout is exactly one episode of every environment, so iteration 0's returns are those
+  // of the untrained policy
+  c.ppo.steps_per_env = PointMassConfig{}.episode_steps;
+  c.network.init_log_std = -0.5f;  // force noise of 0.6 x max_force_n around the mean
+  return c;
+}
+
+TrainSummary train_point_mass(const TrainConfig& c, const std::filesystem::path& dir,
+                              bool positive_half = false) {
+  std::filesystem::remove_all(dir);
+  TrainOptions o;
+  o.out_dir = dir;
+  o.progress = false;
+  return run_training(c, o, [positive_half](const TrainConfig&, const VecEnvConfig& rank) {
+    PointMassConfig p;
+    p.num_envs = rank.num_envs;
+    p.seed = rank.run_seed;
+    p.fields = rank.fields;
+    p.positive_half = positive_half;
+    return std::make_unique<PointMassEnv>(p);
+  });
+}
+
 // Measured (release build, seed 3):
 //   training rollouts: mean return -1.26 in iteration 0 (untrained), -0.44 over iterations 27-29
 //     (seeds 4, 5, 6: -1.42, -1.00, -1.21 -> -0.37, -0.49, -0.37);
@@ -62,29 +93,10 @@ Evaluation evaluate(Policy* policy) {
 //   32 s CPU on one core (30 iterations of 32 envs x 20 steps, 5 epochs x 4 minibatches)
 TEST(PpoTrainer, LearnsToDriveAPointMassToItsTarget) {
   const auto dir = std::filesystem::temp_directory_path() / "unipoint_ppo_point_mass";
-  std::filesystem::remove_all(dir);
-  TrainConfig c = default_train_config(NetworkKind::kBlind);  // the paper's PPO, fixed rate 3e-4
-  c.seed = 3;
-  c.num_envs = 32;
-  c.threads = 1;
-  c.iterations = 30;
-  c.checkpoint_every = c.iterations;
-  // one rollout is exactly one episode of every environment, so iteration 0's returns are those
-  // of the untrained policy
-  c.ppo.steps_per_env = PointMassConfig{}.episode_steps;
-  c.network.init_log_std = -0.5f;  // force noise of 0.6 x max_force_n around the mean
-  TrainOptions o;
-  o.out_dir = dir;
-  o.progress = false;
+  const TrainConfig c = point_mass_config(30);
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t cpu0 = std::clock();
-  const TrainSummary s = run_training(c, o, [](const TrainConfig&, const VecEnvConfig& rank) {
-    PointMassConfig p;
-    p.num_envs = rank.num_envs;
-    p.seed = rank.run_seed;
-    p.fields = rank.fields;
-    return std::make_unique<PointMassEnv>(p);
-  });
+  const TrainSummary s = train_point_mass(c, dir);
   const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(s.iterations_done, c.iterations);
@@ -114,6 +126,92 @@ TEST(PpoTrainer, LearnsToDriveAPointMassToItsTarget) {
   EXPECT_GT(still.mean_final_distance_m, 0.5);  // the task is not solved by doing nothing
   EXPECT_GT(learned.mean_return, -0.6);
   EXPECT_LT(learned.mean_final_distance_m, 0.15);
+}
+
+// How far `policy`'s mean force is from odd, f(-o) = -f(o), over 64 random states o of the
+// positive half (x, g in [0, 1] m, v in [0, 1] m/s): the mean of |f(o) + f(-o)| and of |f(o)|.
+std::pair<double, double> asymmetry(Policy* policy) {
+  Observation obs, mirrored;
+  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+                              field_bit(ObsField::kPrivileged);
+  obs.allocate(64, fields);
+  RandomEngine rng = make_stream(77, 0, 0, StreamPurpose::kGeneric);
+  for (int i = 0; i < 64; ++i)
+    for (int k = 0; k < 3; ++k) obs.proprio_history.row(i)[static_cast<std::size_t>(k)] = static_cast<float>(uniform(rng, 0.0, 1.0));
+  mirrored = obs;
+  for (int i = 0; i < 64; ++i)
+    for (int k = 0; k < 3; ++k) mirrored.proprio_history.row(i)[static_cast<std::size_t>(k)] *= -1.0f;
+  ActionBatch a, b;
+  EXPECT_TRUE(policy->act_mean(obs, &a).ok());
+  EXPECT_TRUE(policy->act_mean(mirrored, &b).ok());
+  double odd = 0, size = 0;
+  for (int i = 0; i < 64; ++i) {
+    const float fa = a.actions.data[static_cast<std::size_t>(i) * kNumActions];
+    const float fb = b.actions.data[static_cast<std::size_t>(i) * kNumActions];
+    odd += std::abs(fa + fb) / 64;
+    size += std::abs(fa) / 64;
+  }
+  return {odd, size};
+}
+
+// The symmetry loss (ppo.symmetry_loss_weight) makes the learned force an odd function of the
+// state, as the task is, even on states the training never visits: trained on the positive half
+// only (x, g >= 0), a policy acts on the mirrored half as it would without the loss only by
+// chance. Measured (release build, 12 iterations each): without the loss |f(o) + f(-o)| averaged
+// 0.246 against |f(o)| 1.12 (22%); with weight 10, 0.053 against 0.79 (7%); with weight 1, 0.126
+// against 1.31 (10%). (Over both halves, a policy learns the symmetry by itself: 0.03 of 0.64.)
+TEST(PpoTrainer, TheSymmetryLossMakesThePolicyMirrorSymmetric) {
+  const auto root = std::filesystem::temp_directory_path() / "unipoint_ppo_point_mass_symmetry";
+  TrainConfig c = point_mass_config(12);
+  train_point_mass(c, root / "off", true);
+  c.ppo.symmetry_loss_weight = 10.0;
+  train_point_mass(c, root / "on", true);
+  const auto off = asymmetry(NetworkPolicy::load_checkpoint(root / "off" / "policy.ckpt", NetworkKind::kBlind).get());
+  const auto on = asymmetry(NetworkPolicy::load_checkpoint(root / "on" / "policy.ckpt", NetworkKind::kBlind).get());
+  std::cerr << "point mass symmetry: without the loss |f(o) + f(-o)| " << off.first << " of |f| " << off.second
+            << "; with it " << on.first << " of " << on.second << "\n";
+  EXPECT_GT(off.second, 0.2) << "the policy learned no force: the comparison says nothing";
+  EXPECT_GT(on.second, 0.2) << "the symmetry loss stopped the policy from learning";
+  EXPECT_LT(on.first / on.second, 0.5 * off.first / off.second);
+  const LogTable log = read_training_log(root / "on" / "log.csv");
+  const std::size_t k = log.column("symmetry_loss");
+  EXPECT_GT(log.rows.front()[k], 0.0);
+  EXPECT_EQ(read_training_log(root / "off" / "log.csv").rows.back()[k], 0.0);
+}
+
+TEST(PpoTrainer, TheSymmetryLossIsRefusedForATaskWithoutAMirror) {
+  TrainConfig c = point_mass_config(1);
+  c.ppo.symmetry_loss_weight = 1.0;
+  TrainOptions o;
+  o.out_dir = std::filesystem::temp_directory_path() / "unipoint_ppo_no_mirror";
+  o.progress = false;
+  struct NoMirror final : RolloutEnv {
+    explicit NoMirror(PointMassConfig p) : task(p) {}
+    int num_envs() const override { return task.num_envs(); }
+    double control_dt_s() const override { return task.control_dt_s(); }
+    void reset_all() override { task.reset_all(); }
+    const VecStepResult& step(const std::vector<float>& a) override { return task.step(a); }
+    void write_observations(Observation* obs) override { task.write_observations(obs); }
+    void restart_all() override { task.restart_all(); }
+    VecEnv::ResumeState resume_state() const override { return task.resume_state(); }
+    void restore_and_restart(const VecEnv::ResumeState& s) override { task.restore_and_restart(s); }
+    bool forward_command(int i) const override { return task.forward_command(i); }
+    const EpisodeStats& last_episode(int i) const override { return task.last_episode(i); }
+    const TerrainCurriculum& curriculum() const override { return task.curriculum(); }
+    PointMassEnv task;
+  };
+  try {
+    run_training(c, o, [](const TrainConfig&, const VecEnvConfig& rank) {
+      PointMassConfig p;
+      p.num_envs = rank.num_envs;
+      p.fields = rank.fields;
+      return std::make_unique<NoMirror>(p);
+    });
+    FAIL() << "a symmetry loss without a mirror was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ppo.symmetry_loss_weight"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no left-right mirror"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -16,9 +16,11 @@
 
 #include "core/atomic_file.h"
 #include "core/random_stream.h"
+#include "engine/observation_mirror.h"
 #include "policies/network_policy.h"
 #include "policies/ppo_trainer.h"
 #include "policies/training_log.h"
+#include "robots/sagittal_mirror.h"
 
 namespace unipoint {
 namespace {
@@ -103,6 +105,7 @@ TEST(TrainConfig, DefaultsAreThePapersTable) {
   EXPECT_EQ(c.ppo.steps_per_env, std::stoi(paper.at("steps_per_env")));
   EXPECT_EQ(c.ppo.minibatches, std::stoi(paper.at("minibatches")));
   EXPECT_EQ(c.ppo.epochs, std::stoi(paper.at("epochs")));
+  EXPECT_EQ(c.ppo.symmetry_loss_weight, 0.0);  // the paper's recipe has no symmetry loss
   EXPECT_FLOAT_EQ(kLogStdMin, -6.0f);
   EXPECT_FLOAT_EQ(kLogStdMax, 2.0f);
   // the policy kind decides whether sensors run
@@ -125,6 +128,8 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(message("policy: walker\n").find("policy"), std::string::npos);
   EXPECT_NE(message("ppo:\n  gamma: 1.5\n").find("ppo.gamma"), std::string::npos);
   EXPECT_NE(message("ppo:\n  schedule: cosine\n").find("fixed"), std::string::npos);
+  EXPECT_NE(message("ppo:\n  symmetry_loss_weight: -1\n").find("ppo.symmetry_loss_weight"), std::string::npos);
+  EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  symmetry_loss_weight: 2\n", "t")).ppo.symmetry_loss_weight, 2.0);
   EXPECT_NE(message("network:\n  mean_head_init_scale: 2\n").find("network.mean_head_init_scale"),
             std::string::npos);
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
@@ -322,6 +327,57 @@ TEST(PpoTrainer, APerceptiveRunCanBeWarmStartedFromABlindOneAndActsAsItDid) {
     EXPECT_NE(std::string(e.what()).find("--init-from"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("'height_sampling'"), std::string::npos) << e.what();
   }
+}
+
+// How far a height-sampling, clocked checkpoint's mean action is from mirror-symmetric on 16
+// random observations: the rms of mean(o) - M_a(mean(M_o(o))) over actions (the maps of
+// engine/observation_mirror.h, which the trainer applies as tensors).
+double humanoid_asymmetry(const std::filesystem::path& ckpt) {
+  auto p = NetworkPolicy::load_checkpoint(ckpt, NetworkKind::kHeightSampling);
+  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+                              field_bit(ObsField::kGaitClock) | field_bit(ObsField::kHeightMap);
+  Observation obs, mirrored;
+  obs.allocate(16, fields);
+  RandomEngine rng = make_stream(5, 0, 0, StreamPurpose::kGeneric);
+  for (FloatTensor* t : {&obs.proprio_history, &obs.command, &obs.height_map, &obs.gait_clock})
+    for (float& x : t->data) x = static_cast<float>(normal(rng, 0.0, 0.5));
+  const ObservationMirror m(sagittal_mirror(load_robot(default_robot_yaml())));
+  m.mirror(obs, fields, &mirrored);
+  ActionBatch a, b;
+  EXPECT_TRUE(p->act_mean(obs, &a).ok());
+  EXPECT_TRUE(p->act_mean(mirrored, &b).ok());
+  double sq = 0;
+  for (int i = 0; i < 16; ++i) {
+    std::vector<float> back(kNumActions);
+    m.action().apply(b.actions.data.data() + static_cast<std::size_t>(i) * kNumActions, back.data());
+    for (int k = 0; k < kNumActions; ++k) {
+      const double d = a.actions.data[static_cast<std::size_t>(i) * kNumActions + static_cast<std::size_t>(k)] - back[static_cast<std::size_t>(k)];
+      sq += d * d;
+    }
+  }
+  return std::sqrt(sq / (16.0 * kNumActions));
+}
+
+// The symmetry loss on the humanoid (the robot's mirror, the height map and the gait clock): from
+// the same randomly initialized network (torch's plain init, not mirror-symmetric), a few updates
+// with the loss leave it far more symmetric than the same updates without it. Measured (release):
+// rms asymmetry 0.76 without the loss, 0.19 with weight 10 (3 iterations of 8 environments).
+TEST(PpoTrainer, TheSymmetryLossMakesTheHumanoidPolicyMirrorSymmetric) {
+  TrainConfig c = tiny(3, 3);
+  c.policy = NetworkKind::kHeightSampling;
+  finalize_train_config(&c);
+  c.network.gait_clock = true;
+  c.mean_head_init_scale = 1.0f;
+  c.ppo.learning_rate = 1e-3;
+  const auto off = fresh_dir("symmetry_off"), on = fresh_dir("symmetry_on");
+  train(c, off, false);
+  c.ppo.symmetry_loss_weight = 10.0;
+  train(c, on, false);
+  const double asym_off = humanoid_asymmetry(off / "policy.ckpt"), asym_on = humanoid_asymmetry(on / "policy.ckpt");
+  std::cerr << "humanoid symmetry: rms asymmetry " << asym_off << " without the loss, " << asym_on << " with it\n";
+  EXPECT_LT(asym_on, 0.5 * asym_off);
+  const LogTable log = read_training_log(on / "log.csv");
+  EXPECT_GT(log.rows.back()[log.column("symmetry_loss")], 0.0);
 }
 
 TEST(PpoTrainer, ADivergingRunStopsAndKeepsTheLastGoodCheckpoint) {
