@@ -502,6 +502,7 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
   const std::string& type = tile_.mesh->meta.type;
   in.sole_doubled = type == "gap" || type == "stones";
   in.gait_phase = gait_phase(state_.time_s);
+  in.episode_time_s = state_.time_s;
   if (!leg_pitch_actions_.empty()) {
     in.leg_pitch_q_rel.resize(static_cast<Eigen::Index>(leg_pitch_actions_.size()));
     for (std::size_t k = 0; k < leg_pitch_actions_.size(); ++k) {

@@ -44,6 +44,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("gait_stance_fraction", &p.gait_stance_fraction);
   r.read("gait_min_command_mps", &p.gait_min_command_mps);
   r.read("gait_knee_amplitude_rad", &p.gait_knee_amplitude_rad);
+  r.read("gait_ramp_s", &p.gait_ramp_s);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
@@ -60,6 +61,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
   if (!(p.feet_air_time_cap_s > 0)) node.fail_key("feet_air_time_cap_s", "expected a positive cap (s)");
   if (!(p.gait_stance_fraction >= 0.5 && p.gait_stance_fraction < 1.0))
     node.fail_key("gait_stance_fraction", "expected a fraction of the period in [0.5, 1)");
+  if (!(p.gait_ramp_s >= 0 && std::isfinite(p.gait_ramp_s)))
+    node.fail_key("gait_ramp_s", "expected a ramp >= 0 s (0: the gait terms in full from the first step)");
   if (!(p.sole_band_low_m < p.sole_band_high_m)) {
     node.fail("expected sole_band_low_m < sole_band_high_m");
   }
@@ -173,6 +176,11 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
       error2 += (in.leg_pitch_q_rel.segment<3>(3 * leg) -
                  gait_swing_reference(p, leg, in.gait_phase, in.command_speed_mps)).squaredNorm();
     set(RewardTerm::kGaitJointReference, std::exp(-2.0 * std::sqrt(error2)));
+  }
+  if (p.gait_ramp_s > 0) {
+    const double ramp = std::min(1.0, in.episode_time_s / p.gait_ramp_s);
+    t[static_cast<std::size_t>(RewardTerm::kGaitContact)] *= ramp;
+    t[static_cast<std::size_t>(RewardTerm::kGaitJointReference)] *= ramp;
   }
 
   for (int i = 0; i < kNumRewardTerms; ++i) {

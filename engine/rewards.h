@@ -85,6 +85,12 @@ struct RewardParams {
   double gait_stance_fraction = 0.6;   // of the period each foot is meant to be down (0.5, 1)
   double gait_min_command_mps = 0.1;   // at or below: both feet down (standing)
   double gait_knee_amplitude_rad = 0.5;  // the swing reference's knee bend at mid-swing
+  // gait_contact and gait_joint_reference are scaled by min(1, episode time / gait_ramp_s), so the
+  // schedule asks for its first swing gradually (0: in full from the first step). Why: the clock
+  // starts every episode at phase 0, where the right foot's swing begins 0.08 s later (a 0.8 s
+  // period, 60 % stance); the session-8 policy met it with a kick that twists the standing robot
+  // ~1 rad to the right in 0.4 s (yaw rate down to -6 rad/s), at every start.
+  double gait_ramp_s = 0.0;
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -128,6 +134,7 @@ struct RewardInputs {
   int illegal_contact_bodies = 0;    // bodies of the illegal set touching anything
   bool sole_doubled = false;         // on gaps and stepping stones
   double gait_phase = 0.0;           // gait_phase(episode time), [0, 1) (engine/observation.h)
+  double episode_time_s = 0.0;       // time since the episode's start (the gait ramp reads it)
   // hip pitch, knee, ankle pitch of the left then the right leg, minus the default stance (rad);
   // empty when the robot has no joints of those names (the reference term is then 0)
   Eigen::VectorXd leg_pitch_q_rel;

@@ -96,6 +96,24 @@ TEST(Env, GaitClockAndItsContactScheduleFollowEpisodeTime) {
   EXPECT_GT(r.reward.term[static_cast<int>(RewardTerm::kGaitJointReference)], 0.9);  // the stance is the reference
 }
 
+TEST(Env, TheGaitRampReadsTheEpisodesTime) {
+  const TerrainTile tile = make_tile(TerrainType::kSlope, 0);
+  EnvConfig c = quiet_config();
+  c.rewards.gait_ramp_s = 0.5;
+  Env env(robot(), c, 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());  // standing command: both feet meant to be down
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+  StepResult r;
+  for (int i = 0; i < 5; ++i) r = env.step(zero);
+  ASSERT_TRUE(env.state().feet[0].contact && env.state().feet[1].contact);
+  EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], env.state().time_s / 0.5, 1e-9);
+  for (int i = 0; i < 25; ++i) r = env.step(zero);  // 0.6 s: past the ramp
+  EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 1.0);
+  env.reset(tile, 1, Eigen::Vector3d::Zero());  // a new episode ramps again
+  r = env.step(zero);
+  EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 0.02 / 0.5, 1e-9);
+}
+
 TEST(Env, ScriptedCollapseTerminatesAsAFall) {
   const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
   Env env(robot(), quiet_config(), 1, 0);

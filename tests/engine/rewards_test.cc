@@ -253,6 +253,42 @@ TEST(Rewards, GaitJointReferenceBendsTheSwingLegsKneeAndLevelsItsSole) {
   EXPECT_EQ(reward_term_name(RewardTerm::kGaitJointReference), "gait_joint_reference");
 }
 
+TEST(Rewards, TheGaitRampScalesTheGaitTermsOverTheEpisodesFirstSeconds) {
+  RewardParams p = read_reward_params(ConfigNode::parse(
+      "weights: {gait_contact: 0.8, gait_joint_reference: 0.6, lin_vel_xy: 1.0}\ngait_ramp_s: 0.8\n", "r.yaml"));
+  EXPECT_EQ(p.gait_ramp_s, 0.8);
+  EXPECT_EQ(RewardParams{}.gait_ramp_s, 0.0) << "in full from the first step by default";
+  RewardInputs in = standing();
+  in.command_speed_mps = 0.5;
+  in.gait_phase = 0.25;  // foot 0 stance, foot 1 swing
+  FootRewardInputs down, up;
+  down.stance = true;
+  in.feet = {down, up};  // on the schedule: both gait terms pay in full without a ramp
+  in.leg_pitch_q_rel = Eigen::VectorXd::Zero(6);
+  in.leg_pitch_q_rel.tail<3>() = gait_swing_reference(p, 1, 0.25, 0.5);
+  RewardParams full = p;
+  full.gait_ramp_s = 0.0;
+  const RewardBreakdown unramped = compute_rewards(full, in);
+  ASSERT_EQ(term(unramped, RewardTerm::kGaitContact), 1.0);
+  ASSERT_NEAR(term(unramped, RewardTerm::kGaitJointReference), 1.0, 1e-12);
+  for (const double t : {0.0, 0.2, 0.6, 0.8, 3.0}) {
+    in.episode_time_s = t;
+    const RewardBreakdown r = compute_rewards(p, in);
+    const double ramp = std::min(1.0, t / 0.8);
+    EXPECT_NEAR(term(r, RewardTerm::kGaitContact), ramp, 1e-12) << t;
+    EXPECT_NEAR(term(r, RewardTerm::kGaitJointReference), ramp, 1e-12) << t;
+    EXPECT_NEAR(r.weighted[static_cast<int>(RewardTerm::kGaitContact)], 0.8 * ramp, 1e-12) << t;
+    // the other terms do not ramp
+    EXPECT_EQ(term(r, RewardTerm::kLinVelXY), term(unramped, RewardTerm::kLinVelXY)) << t;
+  }
+  try {
+    read_reward_params(ConfigNode::parse("gait_ramp_s: -1\n", "r.yaml"));
+    FAIL() << "expected an error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gait_ramp_s"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Rewards, IllegalContactAndNamesAndConfig) {
   RewardInputs in = standing();
   in.illegal_contact_bodies = 3;
