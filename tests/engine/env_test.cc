@@ -114,6 +114,35 @@ TEST(Env, TheGaitRampReadsTheEpisodesTime) {
   EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 0.02 / 0.5, 1e-9);
 }
 
+// Ground friction holds a standing robot's soles while its waist turns the upper body (0.5 rad
+// over 0.5 s, a reaction torque far below what friction at both soles can take). Measured: the
+// soles turned 0.0003 rad. A 1 rad swing and back within 0.1 s does spin them (0.33 rad), as it
+// should: its ~100 N m reaction exceeds the soles' torsional friction.
+TEST(Env, TheSolesHoldTheGroundWhenTheWaistTurnsTheUpperBody) {
+  const TerrainTile tile = make_tile(TerrainType::kSlope, 0);
+  const RobotAsset& a = *robot();
+  int waist_yaw = -1;
+  for (int i = 0; i < a.num_actions(); ++i)
+    if (a.model->dof_joint(a.driven_dofs[static_cast<std::size_t>(i)]).name == "waist_yaw_joint") waist_yaw = i;
+  ASSERT_GE(waist_yaw, 0);
+  auto sole_yaw = [](const FootState& f) { return std::atan2(f.X_WF.linear()(1, 0), f.X_WF.linear()(0, 0)); };
+  Env env(robot(), quiet_config(), 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  Eigen::VectorXd action = Eigen::VectorXd::Zero(kNumActions);
+  for (int i = 0; i < 25; ++i) env.step(action);
+  const double left0 = sole_yaw(env.state().feet[0]), right0 = sole_yaw(env.state().feet[1]);
+  double largest_slip = 0;
+  for (int i = 0; i < 50; ++i) {
+    action[waist_yaw] = std::min(1.0, (i + 1) / 25.0) * 0.5 / a.config.action_scale;
+    ASSERT_FALSE(env.step(action).done()) << i;
+    largest_slip = std::max({largest_slip, std::abs(sole_yaw(env.state().feet[0]) - left0),
+                             std::abs(sole_yaw(env.state().feet[1]) - right0)});
+  }
+  EXPECT_LT(largest_slip, 0.01);
+  // the waist did turn: the joint is within a tenth of its 0.5 rad target
+  EXPECT_NEAR(env.state().q(a.driven_dofs[static_cast<std::size_t>(waist_yaw)]), 0.5, 0.05);
+}
+
 TEST(Env, ScriptedCollapseTerminatesAsAFall) {
   const TerrainTile tile = make_tile(TerrainType::kStairs, 0);
   Env env(robot(), quiet_config(), 1, 0);
