@@ -519,6 +519,10 @@ class Trainer {
     const std::int64_t n_all = n_local * ranks_;
     const std::int64_t B_all = B * ranks_;
     const std::int64_t mb_size = B_all / ppo.minibatches;
+    // the mirrored observations of the whole rollout, once per update (the epochs reuse them)
+    std::vector<std::pair<ObsField, torch::Tensor>> mirrored_obs;
+    if (mirror_)
+      for (const auto& [f, t] : ro.obs) mirrored_obs.emplace_back(f, mirror_->field(f, t));
     UpdateStats s;
     int updates = 0;
     net_->train();
@@ -561,7 +565,7 @@ class Trainer {
           // action on the observation itself
           nets::TorchObs mirrored;
           mirrored.batch = o.batch;
-          for (const auto& [f, t] : ro.obs) field_of(mirrored, f) = mirror_->field(f, field_of(o, f));
+          for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, idx);
           symmetry = (out.mean - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
           total = total + ppo.symmetry_loss_weight * symmetry;
         }

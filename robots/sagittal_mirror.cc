@@ -23,11 +23,6 @@ bool near(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, s
 
 }  // namespace
 
-void JointMirror::apply(const float* in, float* out) const {
-  for (std::size_t i = 0; i < partner.size(); ++i)
-    out[i] = sign[i] * in[static_cast<std::size_t>(partner[i])];
-}
-
 std::string mirror_joint_name(const std::string& name) {
   std::string s = name;
   if (replace_once(&s, "left_", "right_", true) || replace_once(&s, "right_", "left_", true) ||

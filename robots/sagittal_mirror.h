@@ -19,10 +19,10 @@ struct JointMirror {
   std::vector<float> sign;    // +1 or -1: mirrored angle = sign * partner's angle  (na)
   std::vector<std::string> names;  // driven joint names, action order, for messages
 
+  // mirrored[i] = sign[i] * v[partner[i]] for a vector v in action order (angles, velocities,
+  // actions, all relative to a mirror-symmetric default stance); engine/observation_mirror.h
+  // applies it
   int size() const { return static_cast<int>(partner.size()); }
-  // out[i] = sign[i] * in[partner[i]]: a vector in action order (angles, velocities, actions,
-  // all relative to a mirror-symmetric default stance) as the mirrored robot has it.
-  void apply(const float* in, float* out) const;
 };
 
 // The partner of a joint name: "left_" and "right_" swapped where the name starts with one or
