@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <regex>
 #include <stdexcept>
 
 #include "engine/self_occlusion_scene.h"
@@ -75,6 +76,21 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
                                "{left,right}_{hip_pitch,knee,ankle_pitch}_joint");
     leg_pitch_actions_.clear();
   }
+  // the joints of the joint-deviation penalty, each pattern matched against whole joint names
+  for (const std::string& pattern : config_.rewards.joint_deviation_joints) {
+    const std::regex re(pattern, std::regex::ECMAScript);
+    bool matched = false;
+    for (int i = 0; i < robot_->num_actions(); ++i) {
+      if (!std::regex_match(m.dof_joint(robot_->driven_dofs[static_cast<std::size_t>(i)]).name, re)) continue;
+      matched = true;
+      if (std::find(deviation_actions_.begin(), deviation_actions_.end(), i) == deviation_actions_.end())
+        deviation_actions_.push_back(i);
+    }
+    if (!matched)
+      throw std::runtime_error("rewards.joint_deviation_joints: '" + pattern + "' matches no driven joint of " +
+                               robot_->config.source.string());
+  }
+  std::sort(deviation_actions_.begin(), deviation_actions_.end());
   if (config_.simulate_sensors) {
     const auto link_of = [&](const std::string& name) {
       const auto& frames = robot_->config.sensor_frames;
@@ -508,6 +524,14 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
     for (std::size_t k = 0; k < leg_pitch_actions_.size(); ++k) {
       const int i = leg_pitch_actions_[k];
       in.leg_pitch_q_rel(static_cast<Eigen::Index>(k)) =
+          state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
+    }
+  }
+  if (!deviation_actions_.empty()) {
+    in.deviation_q_rel.resize(static_cast<Eigen::Index>(deviation_actions_.size()));
+    for (std::size_t k = 0; k < deviation_actions_.size(); ++k) {
+      const int i = deviation_actions_[k];
+      in.deviation_q_rel(static_cast<Eigen::Index>(k)) =
           state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
     }
   }

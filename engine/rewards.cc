@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <regex>
 
 namespace unipoint {
 namespace {
@@ -11,7 +12,7 @@ constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
     "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
     "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
     "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time",
-    "gait_contact",    "gait_joint_reference"};
+    "gait_contact",    "gait_joint_reference", "joint_deviation"};
 
 double positive(double x) { return x > 0.0 ? x : 0.0; }
 
@@ -45,6 +46,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("gait_min_command_mps", &p.gait_min_command_mps);
   r.read("gait_knee_amplitude_rad", &p.gait_knee_amplitude_rad);
   r.read("gait_ramp_s", &p.gait_ramp_s);
+  r.read("joint_deviation_joints", &p.joint_deviation_joints);
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);
@@ -63,6 +65,16 @@ RewardParams read_reward_params(const ConfigNode& node) {
     node.fail_key("gait_stance_fraction", "expected a fraction of the period in [0.5, 1)");
   if (!(p.gait_ramp_s >= 0 && std::isfinite(p.gait_ramp_s)))
     node.fail_key("gait_ramp_s", "expected a ramp >= 0 s (0: the gait terms in full from the first step)");
+  for (const std::string& pattern : p.joint_deviation_joints) {
+    try {
+      (void)std::regex(pattern, std::regex::ECMAScript);
+    } catch (const std::regex_error& e) {
+      node.fail_key("joint_deviation_joints", "'" + pattern + "' is not a regular expression (" + e.what() + ")");
+    }
+  }
+  if (p.weight[static_cast<std::size_t>(RewardTerm::kJointDeviation)] != 0.0 && p.joint_deviation_joints.empty())
+    node.fail_key("joint_deviation_joints",
+                  "expected the joints (regular expressions) that weights.joint_deviation penalises");
   if (!(p.sole_band_low_m < p.sole_band_high_m)) {
     node.fail("expected sole_band_low_m < sole_band_high_m");
   }
@@ -177,6 +189,7 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
                  gait_swing_reference(p, leg, in.gait_phase, in.command_speed_mps)).squaredNorm();
     set(RewardTerm::kGaitJointReference, std::exp(-2.0 * std::sqrt(error2)));
   }
+  set(RewardTerm::kJointDeviation, in.deviation_q_rel.size() > 0 ? in.deviation_q_rel.lpNorm<1>() : 0.0);
   if (p.gait_ramp_s > 0) {
     const double ramp = std::min(1.0, in.episode_time_s / p.gait_ramp_s);
     t[static_cast<std::size_t>(RewardTerm::kGaitContact)] *= ramp;

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -51,16 +52,23 @@ enum class RewardTerm : int {
   // default stance. Unlike gait_contact it pays for the first degree of knee bend, before a foot
   // is off the ground.
   kGaitJointReference,
+  // Not in the paper's table (weight 0 by default; a penalty, so a negative weight): the sum of
+  // |q - q_default| (rad) over the driven joints that joint_deviation_joints names, Isaac Lab's
+  // joint_deviation_l1 as its humanoid configs put on the waist, arms and hip yaw/roll. Why: no
+  // other term asks the upper body to hold its stance, and the session-9 blind_gait policy opened
+  // every episode by swinging the waist to a 1.3 rad yaw target in 0.2 s, whose reaction turned
+  // the pelvis -0.67 rad.
+  kJointDeviation,
 };
-inline constexpr int kNumRewardTerms = 17;
+inline constexpr int kNumRewardTerms = 18;
 // The paper's names ("lin_vel_xy", ..., "illegal_contact"), then "feet_air_time",
-// "gait_contact" and "gait_joint_reference": the CSV column names of every log.
+// "gait_contact", "gait_joint_reference" and "joint_deviation": the CSV column names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
   std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
-                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0};
+                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   // The yaw-rate term compares the command with the base's yaw rate averaged over this window
@@ -91,6 +99,10 @@ struct RewardParams {
   // period, 60 % stance); the session-8 policy met it with a kick that twists the standing robot
   // ~1 rad to the right in 0.4 s (yaw rate down to -6 rad/s), at every start.
   double gait_ramp_s = 0.0;
+  // The driven joints of joint_deviation: ECMAScript regular expressions, each matched against
+  // the whole joint name (e.g. "waist_.*_joint"); every pattern must match at least one driven
+  // joint of the robot (the env checks), and the list may not be empty under a nonzero weight.
+  std::vector<std::string> joint_deviation_joints;
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -138,6 +150,8 @@ struct RewardInputs {
   // hip pitch, knee, ankle pitch of the left then the right leg, minus the default stance (rad);
   // empty when the robot has no joints of those names (the reference term is then 0)
   Eigen::VectorXd leg_pitch_q_rel;
+  // the joints of joint_deviation_joints minus their default stance (rad); empty: the term is 0
+  Eigen::VectorXd deviation_q_rel;
 };
 
 // The swing reference of gait_joint_reference: (hip pitch, knee, ankle pitch) offsets from the

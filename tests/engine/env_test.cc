@@ -114,6 +114,46 @@ TEST(Env, TheGaitRampReadsTheEpisodesTime) {
   EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kGaitContact)], 0.02 / 0.5, 1e-9);
 }
 
+// The joint-deviation penalty reads the joints its patterns name: here the waist's three, which
+// the waist-yaw action turns away from the stance while the others stay near it.
+TEST(Env, JointDeviationMeasuresTheNamedJointsFromTheirStance) {
+  const TerrainTile tile = make_tile(TerrainType::kSlope, 0);
+  const RobotAsset& a = *robot();
+  std::vector<int> waist;
+  int waist_yaw = -1;
+  for (int i = 0; i < a.num_actions(); ++i) {
+    const std::string& name = a.model->dof_joint(a.driven_dofs[static_cast<std::size_t>(i)]).name;
+    if (name.rfind("waist_", 0) == 0) waist.push_back(i);
+    if (name == "waist_yaw_joint") waist_yaw = i;
+  }
+  ASSERT_EQ(waist.size(), 3u);
+  ASSERT_GE(waist_yaw, 0);
+  EnvConfig c = quiet_config();
+  c.rewards.joint_deviation_joints = {"waist_.*_joint"};
+  Env env(robot(), c, 1, 0);
+  env.reset(tile, 0, Eigen::Vector3d::Zero());
+  Eigen::VectorXd action = Eigen::VectorXd::Zero(kNumActions);
+  action(waist_yaw) = 1.0;  // a target 0.25 rad from the stance (action scale 0.25)
+  StepResult r;
+  for (int i = 0; i < 25; ++i) r = env.step(action);
+  double expected = 0;
+  for (int i : waist)
+    expected += std::abs(env.state().q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i));
+  const double measured = r.reward.term[static_cast<int>(RewardTerm::kJointDeviation)];
+  EXPECT_NEAR(measured, expected, 1e-12);
+  EXPECT_GT(measured, 0.15) << "the waist turned toward its 0.25 rad target";
+  EXPECT_LT(measured, 0.35);
+  // a pattern that names no driven joint is an error naming it and the robot
+  c.rewards.joint_deviation_joints = {"waist_.*_joint", "tail_joint"};
+  try {
+    Env bad(robot(), c, 1, 0);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("tail_joint"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint_deviation_joints"), std::string::npos) << e.what();
+  }
+}
+
 // Ground friction holds a standing robot's soles while its waist turns the upper body (0.5 rad
 // over 0.5 s, a reaction torque far below what friction at both soles can take). Measured: the
 // soles turned 0.0003 rad. A 1 rad swing and back within 0.1 s does spin them (0.33 rad), as it

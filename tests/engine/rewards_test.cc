@@ -304,4 +304,31 @@ TEST(Rewards, IllegalContactAndNamesAndConfig) {
 }
 
 }  // namespace
+TEST(Rewards, JointDeviationSumsTheNamedJointsDistanceFromTheirStance) {
+  RewardParams p;
+  RewardInputs in = standing();
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kJointDeviation), 0.0);  // no joints named
+  in.deviation_q_rel = Eigen::VectorXd(3);
+  in.deviation_q_rel << 1.3, -0.2, 0.05;  // the L1 norm, in rad
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kJointDeviation), 1.55, 1e-12);
+  EXPECT_EQ(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kJointDeviation)], 0.0)
+      << "weight 0 by default: not in the paper's table";
+  p = read_reward_params(ConfigNode::parse(
+      "weights: {joint_deviation: -0.1}\njoint_deviation_joints: [\"waist_.*_joint\", \"left_elbow_joint\"]\n", "r.yaml"));
+  ASSERT_EQ(p.joint_deviation_joints.size(), 2u);
+  EXPECT_EQ(p.joint_deviation_joints[0], "waist_.*_joint");
+  EXPECT_NEAR(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kJointDeviation)], -0.155, 1e-12);
+  EXPECT_EQ(reward_term_name(RewardTerm::kJointDeviation), "joint_deviation");
+  // a weight without joints, and a pattern that is not a regular expression, are errors
+  for (const char* bad : {"weights: {joint_deviation: -0.1}\n", "joint_deviation_joints: [\"waist_(\"]\n"}) {
+    try {
+      read_reward_params(ConfigNode::parse(bad, "r.yaml"));
+      FAIL() << "expected an error for " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("joint_deviation_joints"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("r.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace unipoint
