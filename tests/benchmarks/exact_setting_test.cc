@@ -178,6 +178,29 @@ TEST(ExactSetting, OcclusionTilesHaveTheirStatedDimensionsByRayCast) {
   check_protocol_tiles("occlusion", 2);
 }
 
+// The flat track (benchmarks/protocols/flat.yaml) has nothing to step over: along the axis and
+// 1 m either side of it, from the spawn to the goal line, the ground stays within 2 mm of the
+// spawn's height, and the goal line is the usual distance ahead.
+TEST(ExactSetting, TheFlatTrackIsFlatToWithinTwoMillimetresByRayCast) {
+  const Protocol p = load_protocol("flat");
+  ASSERT_EQ(p.settings.size(), 1u);
+  const TerrainMesh mesh = make_setting_tile(p.settings[0], p.run_seed);
+  const EmbreeScene scene(EmbreeDevice::shared(), mesh, "flat");
+  const double z0 = height_at(scene, mesh.meta.start.x, 0.0);
+  double lo = INFINITY, hi = -INFINITY;
+  for (double y : {-1.0, 0.0, 1.0}) {
+    for (double x = mesh.meta.start.x; x <= mesh.meta.goal_x; x += 0.005) {
+      const double h = height_at(scene, x, y);
+      ASSERT_FALSE(std::isnan(h)) << "a hole at x " << x << ", y " << y;
+      lo = std::min(lo, h - z0);
+      hi = std::max(hi, h - z0);
+    }
+  }
+  EXPECT_LT(hi, 2e-3);
+  EXPECT_GT(lo, -2e-3);
+  EXPECT_GT(mesh.meta.goal_x - mesh.meta.start.x, 5.0) << "a track long enough to show walking";
+}
+
 TEST(ExactSetting, RealworldValuesAreThePapersPhysicalDimensions) {
   const Protocol p = load_protocol("realworld");
   std::map<std::string, std::vector<double>> v;

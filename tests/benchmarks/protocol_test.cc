@@ -75,7 +75,7 @@ TEST(Protocol, BadInputIsNamedBeforeAnythingRuns) {
 }
 
 TEST(Protocol, ShippedProtocolsLoad) {
-  for (const char* name : {"quick", "paper", "levels", "degradation", "ablation"}) {
+  for (const char* name : {"quick", "paper", "levels", "degradation", "ablation", "flat"}) {
     const Protocol p = load_protocol(name);
     EXPECT_EQ(p.name, name);
     EXPECT_FALSE(p.methods.empty());
