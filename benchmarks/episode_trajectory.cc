@@ -7,8 +7,13 @@ namespace unipoint {
 
 EpisodeObserver TrajectoryRecorder::observer() {
   rows_.clear();
+  joint_names_.clear();
   return [this](const EpisodeStepView& v) {
     const RobotState& s = v.env.state();
+    const RobotAsset& robot = v.env.robot();
+    if (joint_names_.empty()) {
+      for (int dof : robot.driven_dofs) joint_names_.push_back(robot.model->dof_joint(dof).name);
+    }
     TrajectoryRow r;
     r.time_s = s.time_s;
     r.base_W = s.X_WB.translation();
@@ -16,6 +21,9 @@ EpisodeObserver TrajectoryRecorder::observer() {
     r.velocity_W = s.v_WB_W;
     r.yaw_rate_radps = s.w_WB_W.z();
     r.command = v.env.command();
+    r.joint_q_rad.resize(static_cast<Eigen::Index>(robot.driven_dofs.size()));
+    for (std::size_t i = 0; i < robot.driven_dofs.size(); ++i)
+      r.joint_q_rad(static_cast<Eigen::Index>(i)) = s.q(robot.driven_dofs[i]);
     rows_.push_back(r);
   };
 }
@@ -23,7 +31,9 @@ EpisodeObserver TrajectoryRecorder::observer() {
 std::string TrajectoryRecorder::csv() const {
   std::string out =
       "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,"
-      "command_yaw_rate_radps\n";
+      "command_yaw_rate_radps";
+  for (const std::string& name : joint_names_) out += ",q_" + name + "_rad";
+  out += '\n';
   for (const TrajectoryRow& r : rows_) {
     const double values[] = {r.time_s,       r.base_W.x(),     r.base_W.y(),     r.base_W.z(),
                              r.yaw_rad,      r.velocity_W.x(), r.velocity_W.y(), r.yaw_rate_radps,
@@ -34,6 +44,7 @@ std::string TrajectoryRecorder::csv() const {
       out += format_fixed(x, 6);
       first = false;
     }
+    for (Eigen::Index j = 0; j < r.joint_q_rad.size(); ++j) out += ',' + format_fixed(r.joint_q_rad(j), 6);
     out += '\n';
   }
   return out;

@@ -45,6 +45,17 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
                                    env.commands.yaw_rate_radps.lo, env.commands.yaw_rate_radps.hi);
     ASSERT_NEAR(r.command.z(), held, 1e-9) << "t = " << r.time_s;
   }
+  // every driven joint, in action order: the spawn's stance at the first row, then moving
+  const RobotAsset robot = load_robot(default_robot_yaml());
+  ASSERT_EQ(trajectory.joint_names().size(), static_cast<std::size_t>(robot.num_actions()));
+  EXPECT_EQ(trajectory.joint_names().front(), "left_hip_pitch_joint");
+  double moved_rad = 0;
+  for (int i = 0; i < robot.num_actions(); ++i) {
+    ASSERT_EQ(rows.front().joint_q_rad.size(), robot.num_actions());
+    EXPECT_NEAR(rows.front().joint_q_rad(i), robot.default_action_q(i), 1e-3) << trajectory.joint_names()[i];
+    for (const TrajectoryRow& r : rows) moved_rad = std::max(moved_rad, std::abs(r.joint_q_rad(i) - robot.default_action_q(i)));
+  }
+  EXPECT_GT(moved_rad, 0.05) << "the untrained network moves its joints";
   // the same episode again: the same path, bit for bit
   TrajectoryRecorder again;
   runner.run_observed(spec, again.observer());
@@ -54,6 +65,8 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   std::string line, last;
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,", 0), 0u) << line;
+  EXPECT_NE(line.find(",command_yaw_rate_radps,q_left_hip_pitch_joint_rad,"), std::string::npos) << line;
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11 + robot.num_actions() - 1) << line;
   std::size_t n = 0;
   while (std::getline(csv, line)) {
     last = line;
@@ -62,6 +75,8 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   EXPECT_EQ(n, rows.size());
   const std::size_t comma = last.find(',');
   EXPECT_NEAR(std::stod(last.substr(comma + 1)), rows.back().base_W.x(), 1e-6);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 11 + robot.num_actions() - 1) << last;
+  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().joint_q_rad(robot.num_actions() - 1), 1e-6);
 }
 
 }  // namespace
