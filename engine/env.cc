@@ -77,20 +77,30 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
     leg_pitch_actions_.clear();
   }
   // the joints of the joint-deviation penalty, each pattern matched against whole joint names
-  for (const std::string& pattern : config_.rewards.joint_deviation_joints) {
+  const RewardParams& rp = config_.rewards;
+  if (!rp.joint_deviation_scales.empty() && rp.joint_deviation_scales.size() != rp.joint_deviation_joints.size())
+    throw std::invalid_argument("Env: rewards.joint_deviation_scales needs one scale per joint_deviation_joints pattern");
+  std::vector<double> scale_of_action(static_cast<std::size_t>(robot_->num_actions()), -1.0);
+  for (std::size_t k = 0; k < rp.joint_deviation_joints.size(); ++k) {
+    const std::string& pattern = rp.joint_deviation_joints[k];
     const std::regex re(pattern, std::regex::ECMAScript);
     bool matched = false;
     for (int i = 0; i < robot_->num_actions(); ++i) {
       if (!std::regex_match(m.dof_joint(robot_->driven_dofs[static_cast<std::size_t>(i)]).name, re)) continue;
       matched = true;
-      if (std::find(deviation_actions_.begin(), deviation_actions_.end(), i) == deviation_actions_.end())
-        deviation_actions_.push_back(i);
+      double& scale = scale_of_action[static_cast<std::size_t>(i)];
+      if (scale < 0) scale = rp.joint_deviation_scales.empty() ? 1.0 : rp.joint_deviation_scales[k];  // the first pattern's
     }
     if (!matched)
       throw std::runtime_error("rewards.joint_deviation_joints: '" + pattern + "' matches no driven joint of " +
                                robot_->config.source.string());
   }
-  std::sort(deviation_actions_.begin(), deviation_actions_.end());
+  for (int i = 0; i < robot_->num_actions(); ++i) {
+    const double scale = scale_of_action[static_cast<std::size_t>(i)];
+    if (scale < 0) continue;
+    deviation_actions_.push_back(i);
+    deviation_scales_.push_back(scale);
+  }
   if (config_.simulate_sensors) {
     const auto link_of = [&](const std::string& name) {
       const auto& frames = robot_->config.sensor_frames;
@@ -532,7 +542,7 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
     for (std::size_t k = 0; k < deviation_actions_.size(); ++k) {
       const int i = deviation_actions_[k];
       in.deviation_q_rel(static_cast<Eigen::Index>(k)) =
-          state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
+          deviation_scales_[k] * (state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i));
     }
   }
   return in;

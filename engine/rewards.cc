@@ -46,7 +46,22 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("gait_min_command_mps", &p.gait_min_command_mps);
   r.read("gait_knee_amplitude_rad", &p.gait_knee_amplitude_rad);
   r.read("gait_ramp_s", &p.gait_ramp_s);
-  r.read("joint_deviation_joints", &p.joint_deviation_joints);
+  if (auto joints = r.child("joint_deviation_joints")) {
+    if (joints->is_map()) {
+      for (const std::string& pattern : joints->keys()) {
+        const double scale = joints->find(pattern)->as<double>();
+        if (!(scale >= 0 && std::isfinite(scale)))
+          joints->fail_key(pattern, "expected a scale >= 0 for the joints of this pattern");
+        p.joint_deviation_joints.push_back(pattern);
+        p.joint_deviation_scales.push_back(scale);
+      }
+    } else if (joints->is_sequence()) {
+      p.joint_deviation_joints = joints->as<std::vector<std::string>>();
+      p.joint_deviation_scales.assign(p.joint_deviation_joints.size(), 1.0);
+    } else if (!joints->is_null()) {
+      joints->fail("expected a list of joint-name patterns or a map from pattern to scale");
+    }
+  }
   r.read("slope_aligned_velocity", &p.slope_aligned_velocity);
   r.read("foot_sole_scan", &p.foot_sole_scan);
   r.read("only_positive_total", &p.only_positive_total);

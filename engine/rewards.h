@@ -102,7 +102,12 @@ struct RewardParams {
   // The driven joints of joint_deviation: ECMAScript regular expressions, each matched against
   // the whole joint name (e.g. "waist_.*_joint"); every pattern must match at least one driven
   // joint of the robot (the env checks), and the list may not be empty under a nonzero weight.
+  // In YAML a list of patterns (scale 1 each) or a map from pattern to a scale >= 0 that
+  // multiplies its joints' deviation ({"waist_yaw_joint": 3, "waist_(roll|pitch)_joint": 1}),
+  // so that one term can weigh joint groups differently, as Isaac Lab's several
+  // joint_deviation terms do. A joint that two patterns match takes the first one's scale.
   std::vector<std::string> joint_deviation_joints;
+  std::vector<double> joint_deviation_scales;  // one per pattern; empty: 1 each
   bool slope_aligned_velocity = true;  // off: the ablation tracks the world-horizontal command
   bool foot_sole_scan = true;          // off: the ablation without the sole term
   // Clip each step's total at zero, as legged_gym's only_positive_rewards. Off by default (the
@@ -150,7 +155,8 @@ struct RewardInputs {
   // hip pitch, knee, ankle pitch of the left then the right leg, minus the default stance (rad);
   // empty when the robot has no joints of those names (the reference term is then 0)
   Eigen::VectorXd leg_pitch_q_rel;
-  // the joints of joint_deviation_joints minus their default stance (rad); empty: the term is 0
+  // the joints of joint_deviation_joints minus their default stance (rad), each times its
+  // pattern's scale; empty: the term is 0
   Eigen::VectorXd deviation_q_rel;
 };
 

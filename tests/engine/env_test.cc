@@ -143,6 +143,17 @@ TEST(Env, JointDeviationMeasuresTheNamedJointsFromTheirStance) {
   EXPECT_NEAR(measured, expected, 1e-12);
   EXPECT_GT(measured, 0.15) << "the waist turned toward its 0.25 rad target";
   EXPECT_LT(measured, 0.35);
+  // scaled patterns: waist yaw x3 by the first pattern that names it, roll and pitch x1 by the
+  // second; the same episode (rewards do not act on the physics) reads 2 |dq_yaw| more
+  const double yaw_dev = std::abs(env.state().q(a.driven_dofs[static_cast<std::size_t>(waist_yaw)]) -
+                                  a.default_action_q(waist_yaw));
+  c.rewards.joint_deviation_joints = {"waist_yaw_joint", "waist_.*_joint"};
+  c.rewards.joint_deviation_scales = {3.0, 1.0};
+  Env scaled(robot(), c, 1, 0);
+  scaled.reset(tile, 0, Eigen::Vector3d::Zero());
+  for (int i = 0; i < 25; ++i) r = scaled.step(action);
+  EXPECT_NEAR(r.reward.term[static_cast<int>(RewardTerm::kJointDeviation)], measured + 2.0 * yaw_dev, 1e-9);
+  c.rewards.joint_deviation_scales.clear();
   // a pattern that names no driven joint is an error naming it and the robot
   c.rewards.joint_deviation_joints = {"waist_.*_joint", "tail_joint"};
   try {

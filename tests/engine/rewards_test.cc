@@ -319,8 +319,16 @@ TEST(Rewards, JointDeviationSumsTheNamedJointsDistanceFromTheirStance) {
   EXPECT_EQ(p.joint_deviation_joints[0], "waist_.*_joint");
   EXPECT_NEAR(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kJointDeviation)], -0.155, 1e-12);
   EXPECT_EQ(reward_term_name(RewardTerm::kJointDeviation), "joint_deviation");
-  // a weight without joints, and a pattern that is not a regular expression, are errors
-  for (const char* bad : {"weights: {joint_deviation: -0.1}\n", "joint_deviation_joints: [\"waist_(\"]\n"}) {
+  EXPECT_EQ(p.joint_deviation_scales, (std::vector<double>{1.0, 1.0})) << "a list: scale 1 each";
+  // a map gives each pattern a scale, in file order
+  p = read_reward_params(ConfigNode::parse(
+      "joint_deviation_joints: {\"waist_yaw_joint\": 3, \"(left|right)_elbow_joint\": 0.5}\n", "r.yaml"));
+  EXPECT_EQ(p.joint_deviation_joints, (std::vector<std::string>{"waist_yaw_joint", "(left|right)_elbow_joint"}));
+  EXPECT_EQ(p.joint_deviation_scales, (std::vector<double>{3.0, 0.5}));
+  // a weight without joints, a pattern that is not a regular expression, a negative scale and a
+  // scalar are errors
+  for (const char* bad : {"weights: {joint_deviation: -0.1}\n", "joint_deviation_joints: [\"waist_(\"]\n",
+                          "joint_deviation_joints: {waist_yaw_joint: -1}\n", "joint_deviation_joints: waist\n"}) {
     try {
       read_reward_params(ConfigNode::parse(bad, "r.yaml"));
       FAIL() << "expected an error for " << bad;
