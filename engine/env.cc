@@ -95,12 +95,14 @@ Env::Env(std::shared_ptr<const RobotAsset> robot, const EnvConfig& config, std::
       throw std::runtime_error("rewards.joint_deviation_joints: '" + pattern + "' matches no driven joint of " +
                                robot_->config.source.string());
   }
+  std::vector<double> scales;
   for (int i = 0; i < robot_->num_actions(); ++i) {
     const double scale = scale_of_action[static_cast<std::size_t>(i)];
     if (scale < 0) continue;
     deviation_actions_.push_back(i);
-    deviation_scales_.push_back(scale);
+    scales.push_back(scale);
   }
+  deviation_scales_ = Eigen::Map<const Eigen::VectorXd>(scales.data(), static_cast<Eigen::Index>(scales.size()));
   if (config_.simulate_sensors) {
     const auto link_of = [&](const std::string& name) {
       const auto& frames = robot_->config.sensor_frames;
@@ -529,22 +531,17 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
   in.sole_doubled = type == "gap" || type == "stones";
   in.gait_phase = gait_phase(state_.time_s);
   in.episode_time_s = state_.time_s;
-  if (!leg_pitch_actions_.empty()) {
-    in.leg_pitch_q_rel.resize(static_cast<Eigen::Index>(leg_pitch_actions_.size()));
-    for (std::size_t k = 0; k < leg_pitch_actions_.size(); ++k) {
-      const int i = leg_pitch_actions_[k];
-      in.leg_pitch_q_rel(static_cast<Eigen::Index>(k)) =
-          state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
+  // the angles of some driven joints (action indices) relative to the default stance (rad)
+  const auto q_rel = [&](const std::vector<int>& actions) {
+    Eigen::VectorXd out(static_cast<Eigen::Index>(actions.size()));
+    for (std::size_t k = 0; k < actions.size(); ++k) {
+      const int i = actions[k];
+      out(static_cast<Eigen::Index>(k)) = state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i);
     }
-  }
-  if (!deviation_actions_.empty()) {
-    in.deviation_q_rel.resize(static_cast<Eigen::Index>(deviation_actions_.size()));
-    for (std::size_t k = 0; k < deviation_actions_.size(); ++k) {
-      const int i = deviation_actions_[k];
-      in.deviation_q_rel(static_cast<Eigen::Index>(k)) =
-          deviation_scales_[k] * (state_.q(a.driven_dofs[static_cast<std::size_t>(i)]) - a.default_action_q(i));
-    }
-  }
+    return out;
+  };
+  in.leg_pitch_q_rel = q_rel(leg_pitch_actions_);
+  in.deviation_q_rel = q_rel(deviation_actions_).cwiseProduct(deviation_scales_);
   return in;
 }
 

@@ -130,7 +130,7 @@ class Env {
   // action indices of the joints that rewards.joint_deviation_joints names, ascending, and the
   // scale of each (its first matching pattern's)
   std::vector<int> deviation_actions_;
-  std::vector<double> deviation_scales_;
+  Eigen::VectorXd deviation_scales_;
   std::vector<double> contact_force_sum_;
   Eigen::VectorXd last_unclipped_tau_;
   Eigen::VectorXd action_, prev_action_, prev_prev_action_;

@@ -204,7 +204,7 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
                  gait_swing_reference(p, leg, in.gait_phase, in.command_speed_mps)).squaredNorm();
     set(RewardTerm::kGaitJointReference, std::exp(-2.0 * std::sqrt(error2)));
   }
-  set(RewardTerm::kJointDeviation, in.deviation_q_rel.size() > 0 ? in.deviation_q_rel.lpNorm<1>() : 0.0);
+  set(RewardTerm::kJointDeviation, in.deviation_q_rel.cwiseAbs().sum());  // 0 when empty
   if (p.gait_ramp_s > 0) {
     const double ramp = std::min(1.0, in.episode_time_s / p.gait_ramp_s);
     t[static_cast<std::size_t>(RewardTerm::kGaitContact)] *= ramp;
