@@ -3,7 +3,8 @@
 // ranks, checkpoints that resume exactly.
 //
 // Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
-// default 1) alternate: rollout, then update. With one BLAS thread the weights are the same for
+// default 1) alternate: rollout, then update. The rollout's forwards run on one OpenBLAS thread,
+// so that no BLAS worker spins beside the simulation threads (torch_runtime.h, set_blas_threads). With one BLAS thread the weights are the same for
 // any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
 //
 // R MPI ranks with n environments each are one run over R*n environments, split by rank: they
@@ -306,6 +307,7 @@ class Trainer {
     const int T = config_.ppo.steps_per_env;
     const int N = venv_->num_envs();
     const Clock::time_point t0 = Clock::now();
+    set_blas_threads(1);  // the simulation has the cores; the forwards are small products
     double policy_s = 0;
     Rollout ro;
     auto gen = at::make_generator<at::CPUGeneratorImpl>(iteration_seed(config_.seed, iteration_, 1));
@@ -393,6 +395,7 @@ class Trainer {
                                            config_.ppo.gae_lambda);
 
     const Clock::time_point l0 = Clock::now();
+    set_blas_threads(config_.learn_threads);
     const UpdateStats us = update(ro, adv);
     // normalization follows the data after the update, so an iteration's rollout and update
     // see the same normalization (the probability ratio starts at exactly 1)

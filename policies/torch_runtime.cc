@@ -51,6 +51,10 @@ void set_torch_threads(int threads) { set_torch_threads(threads, threads); }
 
 void set_torch_threads(int intra_op_threads, int blas_threads) {
   at::set_num_threads(intra_op_threads);
+  set_blas_threads(blas_threads);
+}
+
+void set_blas_threads(int threads) {
   // Debian's libtorch calls BLAS through the generic libblas.so.3 and so never tells OpenBLAS how
   // many threads to use: it keeps its own pool of one thread per core, and at batch 1 on a busy
   // machine the hand-offs to that pool cost more wall time than the products (measured: 10.6 ms
@@ -59,7 +63,7 @@ void set_torch_threads(int intra_op_threads, int blas_threads) {
   if (void* fn = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
     SetThreads set;
     std::memcpy(&set, &fn, sizeof set);
-    set(blas_threads);
+    set(threads);
   }
 }
 

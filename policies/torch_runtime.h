@@ -21,6 +21,12 @@ void set_torch_threads(int threads);
 // measured on this 2-core VM (blind, 1,536 samples x 5 epochs) it took 0.72 s with (1, 2),
 // 1.07 s with (1, 1) and 1.03 s with (2, 1).
 void set_torch_threads(int intra_op_threads, int blas_threads);
+// OpenBLAS's thread count alone (nothing when another BLAS was loaded). Cheap: it changes how many
+// of OpenBLAS's already started workers the next product uses. The trainer drops to 1 for the
+// rollout: after a product on 2 threads OpenBLAS's idle worker spins in sched_yield (for ~2^28
+// cycles unless OPENBLAS_THREAD_TIMEOUT is set before the library loads) and takes a core from
+// the simulation threads (docs/training.md, "Learning threads").
+void set_blas_threads(int threads);
 
 // Tells glibc malloc to keep freed blocks for reuse instead of returning large ones to the
 // kernel: by default every tensor above 128 KiB (the threshold grows to at most 32 MiB) is a
