@@ -40,6 +40,7 @@
 #include "core/mpi_comm.h"
 #include "core/progress.h"
 #include "core/random_stream.h"
+#include "core/thread_pool.h"
 #include "core/version.h"
 #include "engine/observation_mirror.h"
 #include "engine/vec_env.h"
@@ -201,6 +202,7 @@ class Trainer {
       : config_(config), options_(options), rank_(mpi::rank()), ranks_(mpi::size()) {
     set_torch_threads(1, config_.learn_threads);
     keep_freed_memory_for_reuse();
+    update_pool_ = std::make_unique<ThreadPool>(config_.update_workers);
     VecEnvConfig vc;
     vc.num_envs = config_.num_envs;
     vc.threads = config_.threads;
@@ -503,6 +505,113 @@ class Trainer {
     }
   }
 
+  // One minibatch's loss (the mean over the samples `idx`) and its gradient, left in the
+  // parameters' .grad. The figures are the minibatch's means (the KL is what the adaptive rate
+  // reads; total decides whether the run diverged).
+  struct MinibatchResult {
+    double total = 0, surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
+  };
+
+  // The loss terms of the samples `idx`, as a graph to differentiate, and their values.
+  struct PartLoss {
+    torch::Tensor total;
+    MinibatchResult figures;
+  };
+  PartLoss part_loss(const Rollout& ro, const torch::Tensor& idx, const torch::Tensor& advantages,
+                     const torch::Tensor& returns,
+                     const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs) {
+    const PpoConfig& ppo = config_.ppo;
+    nets::TorchObs o;
+    o.batch = idx.numel();
+    for (const auto& [f, t] : ro.obs) field_of(o, f) = t.index_select(0, idx);
+    const nets::ActorOutput out = net_->actor(o);
+    const torch::Tensor value = net_->critic(o).squeeze(1);
+    PpoMinibatch batch;
+    batch.actions = ro.actions.index_select(0, idx);
+    batch.mean = out.mean;
+    batch.log_std = out.log_std;
+    batch.old_mean = ro.mean.index_select(0, idx);
+    batch.old_log_std = ro.log_std.index_select(0, idx);
+    batch.old_log_prob = ro.log_prob.index_select(0, idx);
+    batch.value = value;
+    batch.old_value = ro.values.index_select(0, idx);
+    batch.returns = returns.index_select(0, idx);
+    batch.advantages = advantages.index_select(0, idx);
+    const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
+    PartLoss p;
+    p.total = terms.total;
+    if (mirror_) {
+      // the mirror loss: the action on the mirrored observation, mirrored back, should be the
+      // action on the observation itself
+      nets::TorchObs mirrored;
+      mirrored.batch = o.batch;
+      for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, idx);
+      const torch::Tensor symmetry = (out.mean - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
+      p.total = p.total + ppo.symmetry_loss_weight * symmetry;
+      p.figures.symmetry = symmetry.item<double>();
+    }
+    p.figures.total = p.total.item<double>();
+    p.figures.surrogate = terms.surrogate.item<double>();
+    p.figures.value = terms.value.item<double>();
+    p.figures.entropy = terms.entropy.item<double>();
+    p.figures.kl = terms.approx_kl;
+    p.figures.clip_fraction = clip_fraction(terms.ratio, ppo);
+    return p;
+  }
+
+  MinibatchResult minibatch_gradients(const Rollout& ro, const torch::Tensor& idx,
+                                      const torch::Tensor& advantages, const torch::Tensor& returns,
+                                      const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs) {
+    optimizer_->zero_grad();
+    const std::int64_t m = idx.numel();
+    const int workers = static_cast<int>(std::min<std::int64_t>(config_.update_workers, m));
+    if (workers <= 1) {
+      PartLoss p = part_loss(ro, idx, advantages, returns, mirrored_obs);
+      p.total.backward();
+      return p.figures;
+    }
+    // Data-parallel over threads: worker w takes the contiguous part [m*w/W, m*(w+1)/W) of the
+    // minibatch and computes the gradient of its part's mean loss (torch::autograd::grad: into its
+    // own tensors, so nothing is accumulated concurrently). The minibatch's mean loss is
+    // sum_w (m_w/m) loss_w, so its gradient and figures are the parts' weighted by m_w/m, summed
+    // in worker order whatever thread finished first.
+    const std::vector<torch::Tensor> params = net_->parameters();
+    std::vector<std::vector<torch::Tensor>> grads(static_cast<std::size_t>(workers));
+    std::vector<MinibatchResult> figures(static_cast<std::size_t>(workers));
+    std::vector<double> share(static_cast<std::size_t>(workers));
+    update_pool_->parallel_for(static_cast<std::size_t>(workers), [&](std::size_t w) {
+      const std::int64_t begin = m * static_cast<std::int64_t>(w) / workers;
+      const std::int64_t end = m * static_cast<std::int64_t>(w + 1) / workers;
+      share[w] = static_cast<double>(end - begin) / static_cast<double>(m);
+      PartLoss p = part_loss(ro, idx.slice(0, begin, end), advantages, returns, mirrored_obs);
+      grads[w] = torch::autograd::grad({p.total}, params, /*grad_outputs=*/{}, /*retain_graph=*/false,
+                                       /*create_graph=*/false, /*allow_unused=*/true);
+      figures[w] = p.figures;
+    });
+    MinibatchResult r;
+    for (std::size_t w = 0; w < grads.size(); ++w) {
+      const double f = share[w];
+      r.total += f * figures[w].total;
+      r.surrogate += f * figures[w].surrogate;
+      r.value += f * figures[w].value;
+      r.entropy += f * figures[w].entropy;
+      r.kl += f * figures[w].kl;
+      r.clip_fraction += f * figures[w].clip_fraction;
+      r.symmetry += f * figures[w].symmetry;
+    }
+    torch::NoGradGuard no_grad;
+    for (std::size_t j = 0; j < params.size(); ++j) {
+      torch::Tensor sum;
+      for (std::size_t w = 0; w < grads.size(); ++w) {
+        const torch::Tensor& g = grads[w][j];
+        if (!g.defined()) continue;
+        sum = sum.defined() ? sum.add(g, share[w]) : g.mul(share[w]);
+      }
+      if (sum.defined()) params[j].mutable_grad() = sum;
+    }
+    return r;
+  }
+
   UpdateStats update(const Rollout& ro, const AdvantageBatch& adv_batch) {
     const PpoConfig& ppo = config_.ppo;
     const std::int64_t B = ro.actions.size(0);
@@ -545,59 +654,30 @@ class Trainer {
           // zero-weighted loss on one sample, so that its gradients exist and are 0)
           if (idx.numel() == 0) idx = torch::zeros({1}, torch::kLong);
         }
-        nets::TorchObs o;
-        o.batch = idx.numel();
-        for (const auto& [f, t] : ro.obs) field_of(o, f) = t.index_select(0, idx);
-        const nets::ActorOutput out = net_->actor(o);
-        const torch::Tensor value = net_->critic(o).squeeze(1);
-        PpoMinibatch batch;
-        batch.actions = ro.actions.index_select(0, idx);
-        batch.mean = out.mean;
-        batch.log_std = out.log_std;
-        batch.old_mean = ro.mean.index_select(0, idx);
-        batch.old_log_std = ro.log_std.index_select(0, idx);
-        batch.old_log_prob = ro.log_prob.index_select(0, idx);
-        batch.value = value;
-        batch.old_value = ro.values.index_select(0, idx);
-        batch.returns = returns.index_select(0, idx);
-        batch.advantages = advantages.index_select(0, idx);
-        const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
-        torch::Tensor total = terms.total, symmetry;
-        if (mirror_) {
-          // the mirror loss: the action on the mirrored observation, mirrored back, should be the
-          // action on the observation itself
-          nets::TorchObs mirrored;
-          mirrored.batch = o.batch;
-          for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, idx);
-          symmetry = (out.mean - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
-          total = total + ppo.symmetry_loss_weight * symmetry;
-        }
+        const MinibatchResult r = minibatch_gradients(ro, idx, advantages, returns, mirrored_obs);
         if (ppo.schedule == LearningRateSchedule::kAdaptive) {
           // the KL over the whole minibatch (a per-sample mean, like the loss)
-          std::vector<double> k{weight * terms.approx_kl};
+          std::vector<double> k{weight * r.kl};
           sum_over_ranks(&k);
           learning_rate_ = adapt_learning_rate(learning_rate_, k[0], ppo);
           for (auto& group : optimizer_->param_groups())
             static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
         }
-        const double loss_value = total.item<double>();
-        if (!std::isfinite(loss_value))
+        if (!std::isfinite(r.total))
           throw TrainingDiverged("iteration " + std::to_string(iteration_) + ", epoch " +
-                                 std::to_string(epoch) + ": the loss is " + std::to_string(loss_value) +
-                                 " (surrogate " + std::to_string(terms.surrogate.item<double>()) +
-                                 ", value " + std::to_string(terms.value.item<double>()) + ")");
-        optimizer_->zero_grad();
-        total.backward();
+                                 std::to_string(epoch) + ": the loss is " + std::to_string(r.total) +
+                                 " (surrogate " + std::to_string(r.surrogate) + ", value " +
+                                 std::to_string(r.value) + ")");
         allreduce_gradients(weight);
         torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
         optimizer_->step();
         // weighted by the rank's share; summed over ranks below: the whole minibatch's values
-        s.surrogate += weight * terms.surrogate.item<double>();
-        s.value += weight * terms.value.item<double>();
-        s.entropy += weight * terms.entropy.item<double>();
-        s.kl += weight * terms.approx_kl;
-        s.clip_fraction += weight * clip_fraction(terms.ratio, ppo);
-        if (mirror_) s.symmetry += weight * symmetry.item<double>();
+        s.surrogate += weight * r.surrogate;
+        s.value += weight * r.value;
+        s.entropy += weight * r.entropy;
+        s.kl += weight * r.kl;
+        s.clip_fraction += weight * r.clip_fraction;
+        s.symmetry += weight * r.symmetry;
         ++updates;
       }
     }
@@ -904,6 +984,7 @@ class Trainer {
   std::unique_ptr<NetworkPolicy> policy_;
   nets::ActorCriticImpl* net_ = nullptr;
   std::unique_ptr<torch::optim::Adam> optimizer_;
+  std::unique_ptr<ThreadPool> update_pool_;  // config_.update_workers threads (the caller is one)
   double learning_rate_ = 0;
   RunningStats proprio_stats_, privileged_stats_;
   Observation obs_;

@@ -72,6 +72,13 @@ void keep_freed_memory_for_reuse() {
   // intermediates), and the heap's free top is never trimmed
   mallopt(M_MMAP_MAX, 0);
   mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+  // and every thread allocates from the main heap: a thread's own arena is a set of mapped
+  // 64 MiB heaps that glibc shrinks and unmaps as blocks are freed, whatever the two settings
+  // above say, so the update's worker threads (update_workers) faulted their tensors' pages in
+  // afresh at every use (12% of a UniPoint run's samples in page faults; update 5.2 s -> 3.2 s
+  // per 768 samples with one arena, the simulation's step unchanged). Threads that already
+  // allocated keep their arena: call this before starting any.
+  mallopt(M_ARENA_MAX, 1);
 }
 
 void configure_torch_for_latency(int threads) {

@@ -34,7 +34,8 @@ void set_blas_threads(int threads);
 // CPU has no caching allocator, so a batch-1 forward and a PPO update allocate their
 // intermediates afresh at every call. Measured (a UniPoint update of 768 samples x 5 epochs,
 // quiet 2-core VM): 21.5 s with the default, 7.4 s with this; the blind update is unchanged.
-// The process keeps its peak heap: freed memory stays mapped.
+// The process keeps its peak heap: freed memory stays mapped. Threads started afterwards share
+// the main heap (one malloc arena), for the same reason: call it before starting threads.
 void keep_freed_memory_for_reuse();
 
 // For latency measurements and deployment-like runs: `threads` intra-op threads, and

@@ -84,6 +84,7 @@ TrainConfig read_train_config(const ConfigNode& node) {
   r.read("num_envs", &c.num_envs);
   r.read("threads", &c.threads);
   r.read("learn_threads", &c.learn_threads);
+  r.read("update_workers", &c.update_workers);
   r.read("iterations", &c.iterations);
   r.read("checkpoint_every", &c.checkpoint_every);
   r.read("keep_snapshot_every", &c.keep_snapshot_every);
@@ -115,6 +116,11 @@ TrainConfig read_train_config(const ConfigNode& node) {
   if (c.num_envs < 1) node.fail_key("num_envs", "expected at least 1 environment");
   if (c.threads < 1) node.fail_key("threads", "expected at least 1 thread");
   if (c.learn_threads < 1) node.fail_key("learn_threads", "expected at least 1 thread");
+  if (c.update_workers < 1) node.fail_key("update_workers", "expected at least 1 worker");
+  if (c.update_workers > 1 && c.learn_threads != 1)
+    node.fail_key("update_workers", "expected learn_threads: 1 beside update_workers > 1 (each "
+                                    "worker runs OpenBLAS on one thread), got learn_threads: " +
+                                        std::to_string(c.learn_threads));
   if (c.iterations < 1) node.fail_key("iterations", "expected at least 1 iteration");
   if (c.checkpoint_every < 1) node.fail_key("checkpoint_every", "expected at least 1 iteration");
   if (c.ppo.minibatches > c.num_envs * c.ppo.steps_per_env)

@@ -63,6 +63,14 @@ struct TrainConfig {
   // the same learn_threads repeats itself. Torch intra-op threads were slower here (1.03 s
   // against 1.07 s at 1 and 0.72 s with 2 BLAS threads).
   int learn_threads = 1;
+  // Threads the PPO update splits each minibatch over, data-parallel as MPI ranks split it (each
+  // worker takes a contiguous part of the minibatch's samples, computes its part's mean loss and
+  // its gradients with OpenBLAS on one thread; the gradients are combined weighted by each
+  // part's share, in worker order): the gradient of the whole minibatch's mean loss up to the
+  // order of floating-point sums. 2 made the UniPoint update ~1.6x faster on this 2-core VM,
+  // where 2 BLAS threads gained nothing (results/perf/train.md). Needs learn_threads 1. A run
+  // repeats itself with the same update_workers; other values differ in the low bits.
+  int update_workers = 1;
   // The actor's mean head starts with its weights times this and a zero bias, so that the first
   // actions are the default standing pose plus exploration noise. With torch's plain init the
   // untrained mean is a random posture (|a| ~0.4 per joint) and every first episode is a fall.

@@ -8,9 +8,12 @@
 #   unipoint train --policy blind --config policies/configs/unified.yaml --out DIR
 num_envs: 128
 threads: 2
-# OpenBLAS threads of the update: 1.5x faster than 1 on this 2-core VM, at the price of weights
-# whose low bits depend on this setting (train_config.h)
-learn_threads: 2
+# The update split over 2 data-parallel workers, each with one OpenBLAS thread (train_config.h):
+# on this 2-core VM faster than 2 OpenBLAS threads for every kind (end to end: blind 1.08x,
+# UniPoint 1.45x, depth CNN 1.8x; results/perf/train.md), at the price of weights whose low bits
+# depend on the setting
+learn_threads: 1
+update_workers: 2
 iterations: 100000      # effectively "until stopped": SIGINT/SIGTERM checkpoints, --resume goes on
 checkpoint_every: 25
 keep_snapshot_every: 500

@@ -133,13 +133,20 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(message("network:\n  mean_head_init_scale: 2\n").find("network.mean_head_init_scale"),
             std::string::npos);
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
+  EXPECT_EQ(read_train_config(ConfigNode::parse("update_workers: 2\n", "t")).update_workers, 2);
+  EXPECT_NE(message("update_workers: 0\n").find("update_workers"), std::string::npos);
+  // the workers run OpenBLAS on one thread each: two BLAS settings at once is refused, by name
+  const std::string both = message("learn_threads: 2\nupdate_workers: 2\n");
+  EXPECT_NE(both.find("update_workers"), std::string::npos) << both;
+  EXPECT_NE(both.find("learn_threads: 1"), std::string::npos) << both;
 }
 
 TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
   const TrainConfig c = read_train_config(ConfigNode::load_file(
       std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs/unified.yaml"));
   EXPECT_EQ(c.num_envs, 128);
-  EXPECT_EQ(c.learn_threads, 2);
+  EXPECT_EQ(c.learn_threads, 1);
+  EXPECT_EQ(c.update_workers, 2);
   EXPECT_EQ(c.ppo.schedule, LearningRateSchedule::kAdaptive);
   EXPECT_TRUE(c.env.rewards.only_positive_total);  // legged_gym's clip (see the file)
   EXPECT_DOUBLE_EQ(c.env.rewards.total_scale, 0.02);
@@ -184,6 +191,38 @@ TEST(PpoTrainer, SimulationThreadsDoNotChangeTheWeights) {
   c.threads = 2;
   train(c, two, false);
   expect_same_network(one / "policy.ckpt", two / "policy.ckpt");
+}
+
+// update_workers splits each minibatch over threads; the combined gradient is the whole
+// minibatch's up to the order of sums. One iteration, so that both runs step the same rollout
+// (a second rollout from weights that differ in their last bits is another trajectory: contact
+// physics amplifies the difference, as in tests/policies/mpi_train_equal.sh). Measured: the
+// networks' outputs differ by 2.4e-7; with the second part's gradient left out of the sum by
+// 0.39. (Summing the parts' gradients without their weights would pass: Adam and the norm clip
+// ignore a gradient's overall scale, so the weights cannot show it.)
+TEST(PpoTrainer, UpdateWorkersComputeTheSameUpdateAndRepeatThemselves) {
+  const auto serial = fresh_dir("workers1"), split = fresh_dir("workers2"), again = fresh_dir("workers2b");
+  TrainConfig c = tiny(1, 1);
+  c.ppo.symmetry_loss_weight = 0.5;  // the mirror loss goes through the split as well
+  train(c, serial, false);
+  c.update_workers = 2;
+  train(c, split, false);
+  train(c, again, false);
+  expect_same_network(split / "policy.ckpt", again / "policy.ckpt");
+  const std::vector<float> a = outputs(serial / "policy.ckpt"), b = outputs(split / "policy.ckpt");
+  ASSERT_EQ(a.size(), b.size());
+  double max_diff = 0, max_abs = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    max_diff = std::max(max_diff, static_cast<double>(std::abs(a[i] - b[i])));
+    max_abs = std::max(max_abs, static_cast<double>(std::abs(a[i])));
+  }
+  EXPECT_LT(max_diff, 1e-5 * std::max(1.0, max_abs)) << "max |a - b| " << max_diff;
+  // the logged losses are the minibatches' (weighted over the parts), not one part's
+  const LogTable la = read_training_log(serial / "log.csv"), lb = read_training_log(split / "log.csv");
+  for (const char* col : {"surrogate_loss", "value_loss", "entropy", "approx_kl", "symmetry_loss"}) {
+    const double x = la.rows[0][la.column(col)], y = lb.rows[0][lb.column(col)];
+    EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << col;
+  }
 }
 
 TEST(PpoTrainer, ResumeErrorsSayWhatIsWrong) {
