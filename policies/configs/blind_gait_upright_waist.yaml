@@ -2,11 +2,11 @@
 # deviations from the paper, listed there and in the files it names) with one more:
 #   unipoint train --policy blind --config policies/configs/blind_gait_upright_waist.yaml \
 #     --init-from RUN_OF_blind_gait_upright --action-std 0.275 --out NEW
-# 15. joint_deviation_joints as a map of scales: waist_yaw_joint x4, the other twelve joints x1
+# 15. joint_deviation_joints as a map of scales: waist_yaw_joint x4, the other fourteen joints x1
 #    (so -0.4 x |q_waist_yaw| per step). Why: after 586 iterations of deviation 14 (session 10's
 #    run s10) the policy still walks with the waist turned 1.31 rad (75 deg) from the pelvis (its
 #    source, session 9's, 1.80 rad), and both D435i ride on torso_link: a camera-reading policy
-#    warm-started from such a gait would look sideways. The 13-joint sum fell 5.4 -> 3.6 rad but
+#    warm-started from such a gait would look sideways. The 15-joint sum fell 5.4 -> 3.6 rad but
 #    was still falling slowly; the waist carries the largest share, so it gets the largest scale.
 num_envs: 256
 threads: 2

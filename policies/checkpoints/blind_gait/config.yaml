@@ -1,17 +1,13 @@
-# Stage 9 of the blind policy (session 9): blind_gait_symmetric.yaml (twelve documented deviations
-# from the paper, listed there and in the files it names) with one more:
-#   unipoint train --policy blind --config policies/configs/blind_gait_ramp.yaml \
-#     --init-from RUN_OF_blind_gait_symmetric --action-std 0.275 --out NEW
-# 13. rewards.gait_ramp_s 0.8: gait_contact and gait_joint_reference scale with min(1, episode
-#    time / 0.8 s), one gait period. Why: the clock starts every episode at phase 0, where the
-#    schedule wants the right foot in the air 0.08 s later. The session-8 policy meets it with a
-#    kick that turns the standing robot ~1 rad to the right within 0.4 s (yaw rate down to -6
-#    rad/s), and so starts every episode walking diagonally. The symmetry loss (deviation 12) did
-#    not remove the kick: 170 iterations later the policy was 7x more symmetric (loss 2.2 -> 0.3)
-#    and still turned -0.8 to -1.0 rad in its first 0.3 s (peak yaw rate -8 to -10 rad/s;
-#    slope level 0, seeds 0-3). A mirror-symmetric policy may still kick: the start at phase 0
-#    has its mirror image at phase 0.5, which no episode starts from. With the ramp, the first
-#    swing can come later at little cost.
+# Stage 11 of the blind policy (session 11): blind_gait_upright.yaml (fourteen documented
+# deviations from the paper, listed there and in the files it names) with one more:
+#   unipoint train --policy blind --config policies/configs/blind_gait_upright_waist.yaml \
+#     --init-from RUN_OF_blind_gait_upright --action-std 0.275 --out NEW
+# 15. joint_deviation_joints as a map of scales: waist_yaw_joint x4, the other twelve joints x1
+#    (so -0.4 x |q_waist_yaw| per step). Why: after 586 iterations of deviation 14 (session 10's
+#    run s10) the policy still walks with the waist turned 1.31 rad (75 deg) from the pelvis (its
+#    source, session 9's, 1.80 rad), and both D435i ride on torso_link: a camera-reading policy
+#    warm-started from such a gait would look sideways. The 13-joint sum fell 5.4 -> 3.6 rad but
+#    was still falling slowly; the waist carries the largest share, so it gets the largest scale.
 num_envs: 256
 threads: 2
 learn_threads: 2
@@ -49,6 +45,13 @@ env:
       feet_air_time: 0.5
       gait_contact: 0.8
       gait_joint_reference: 0.6
+      joint_deviation: -0.1   # deviation 14 (the paper: none)
+    joint_deviation_joints:   # deviation 15: pattern -> scale, the first matching pattern wins
+      "waist_yaw_joint": 4.0
+      "waist_(roll|pitch)_joint": 1.0
+      "(left|right)_shoulder_(pitch|roll|yaw)_joint": 1.0
+      "(left|right)_elbow_joint": 1.0
+      "(left|right)_hip_(yaw|roll)_joint": 1.0
   sensors:
     self_occlusion: true
     crop_aware_casting: true
