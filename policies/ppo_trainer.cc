@@ -4,8 +4,10 @@
 //
 // Simulation (VecEnv, `threads`) and learning (one torch thread, `learn_threads` OpenBLAS threads,
 // default 1) alternate: rollout, then update. The rollout's forwards run on one OpenBLAS thread,
-// so that no BLAS worker spins beside the simulation threads (torch_runtime.h, set_blas_threads). With one BLAS thread the weights are the same for
-// any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
+// so that no BLAS worker spins beside the simulation threads (torch_runtime.h,
+// set_blas_threads). `update_workers` > 1 splits each minibatch over threads as ranks split it
+// (minibatch_gradients below). With one BLAS thread and one update worker the weights are the
+// same for any simulation thread count (tests/policies/ppo_trainer_test.cc compares them).
 //
 // R MPI ranks with n environments each are one run over R*n environments, split by rank: they
 // are the environments, the draws and the update of a 1-rank run with R*n environments, up to
@@ -505,9 +507,8 @@ class Trainer {
     }
   }
 
-  // One minibatch's loss (the mean over the samples `idx`) and its gradient, left in the
-  // parameters' .grad. The figures are the minibatch's means (the KL is what the adaptive rate
-  // reads; total decides whether the run diverged).
+  // A minibatch's (or a part's) mean loss terms over its samples: the KL is what the adaptive
+  // rate reads, total decides whether the run diverged.
   struct MinibatchResult {
     double total = 0, surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
   };
@@ -559,6 +560,8 @@ class Trainer {
     return p;
   }
 
+  // The gradient of the mean loss over the samples `idx`, left in the parameters' .grad, and
+  // the loss terms.
   MinibatchResult minibatch_gradients(const Rollout& ro, const torch::Tensor& idx,
                                       const torch::Tensor& advantages, const torch::Tensor& returns,
                                       const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs) {
