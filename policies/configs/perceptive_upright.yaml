@@ -12,7 +12,11 @@ threads: 2
 learn_threads: 1
 update_workers: 2
 iterations: 100000      # effectively "until stopped": SIGINT/SIGTERM checkpoints, --resume goes on
-checkpoint_every: 5           # a UniPoint iteration of 256 environments takes ~45 s on 2 cores
+# Every checkpoint ends all running episodes (docs/training.md, "Exact resume"), so checkpoints
+# must be at least one time limit apart in simulated time: 42 x 24 steps x 0.02 s = 20.2 s >= the
+# 20 s limit. (Session 11 first tried 5, i.e. every episode cut at 2.4 s: no episode ended in 25
+# iterations. The blind configs' 25 cut them at 12 s, short of the goal at their walking speed.)
+checkpoint_every: 42
 keep_snapshot_every: 500
 ppo:
   schedule: adaptive
