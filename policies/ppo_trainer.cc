@@ -194,8 +194,17 @@ std::vector<std::string> log_columns() {
   return c;
 }
 
-struct UpdateStats {
-  double surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
+// Mean loss terms over some samples (a minibatch, a worker's part of one, or a whole update):
+// the KL is what the adaptive rate reads, total decides whether the run diverged. Figures of
+// parts combine as their share-weighted sum (add_scaled), in a fixed order.
+struct LossFigures {
+  double total = 0, surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
+
+  void add_scaled(const LossFigures& o, double w) {
+    total += w * o.total, surrogate += w * o.surrogate, value += w * o.value;
+    entropy += w * o.entropy, kl += w * o.kl, clip_fraction += w * o.clip_fraction;
+    symmetry += w * o.symmetry;
+  }
 };
 
 class Trainer {
@@ -400,7 +409,7 @@ class Trainer {
 
     const Clock::time_point l0 = Clock::now();
     set_blas_threads(config_.learn_threads);
-    const UpdateStats us = update(ro, adv);
+    const LossFigures us = update(ro, adv);
     // normalization follows the data after the update, so an iteration's rollout and update
     // see the same normalization (the probability ratio starts at exactly 1)
     if (config_.ppo.normalize_observations) {
@@ -507,16 +516,10 @@ class Trainer {
     }
   }
 
-  // A minibatch's (or a part's) mean loss terms over its samples: the KL is what the adaptive
-  // rate reads, total decides whether the run diverged.
-  struct MinibatchResult {
-    double total = 0, surrogate = 0, value = 0, entropy = 0, kl = 0, clip_fraction = 0, symmetry = 0;
-  };
-
   // The loss terms of the samples `idx`, as a graph to differentiate, and their values.
   struct PartLoss {
     torch::Tensor total;
-    MinibatchResult figures;
+    LossFigures figures;
   };
   PartLoss part_loss(const Rollout& ro, const torch::Tensor& idx, const torch::Tensor& advantages,
                      const torch::Tensor& returns,
@@ -562,7 +565,7 @@ class Trainer {
 
   // The gradient of the mean loss over the samples `idx`, left in the parameters' .grad, and
   // the loss terms.
-  MinibatchResult minibatch_gradients(const Rollout& ro, const torch::Tensor& idx,
+  LossFigures minibatch_gradients(const Rollout& ro, const torch::Tensor& idx,
                                       const torch::Tensor& advantages, const torch::Tensor& returns,
                                       const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs) {
     optimizer_->zero_grad();
@@ -580,7 +583,7 @@ class Trainer {
     // in worker order whatever thread finished first.
     const std::vector<torch::Tensor> params = net_->parameters();
     std::vector<std::vector<torch::Tensor>> grads(static_cast<std::size_t>(workers));
-    std::vector<MinibatchResult> figures(static_cast<std::size_t>(workers));
+    std::vector<LossFigures> figures(static_cast<std::size_t>(workers));
     std::vector<double> share(static_cast<std::size_t>(workers));
     update_pool_->parallel_for(static_cast<std::size_t>(workers), [&](std::size_t w) {
       const std::int64_t begin = m * static_cast<std::int64_t>(w) / workers;
@@ -591,17 +594,8 @@ class Trainer {
                                        /*create_graph=*/false, /*allow_unused=*/true);
       figures[w] = p.figures;
     });
-    MinibatchResult r;
-    for (std::size_t w = 0; w < grads.size(); ++w) {
-      const double f = share[w];
-      r.total += f * figures[w].total;
-      r.surrogate += f * figures[w].surrogate;
-      r.value += f * figures[w].value;
-      r.entropy += f * figures[w].entropy;
-      r.kl += f * figures[w].kl;
-      r.clip_fraction += f * figures[w].clip_fraction;
-      r.symmetry += f * figures[w].symmetry;
-    }
+    LossFigures r;
+    for (std::size_t w = 0; w < grads.size(); ++w) r.add_scaled(figures[w], share[w]);
     torch::NoGradGuard no_grad;
     for (std::size_t j = 0; j < params.size(); ++j) {
       torch::Tensor sum;
@@ -615,7 +609,7 @@ class Trainer {
     return r;
   }
 
-  UpdateStats update(const Rollout& ro, const AdvantageBatch& adv_batch) {
+  LossFigures update(const Rollout& ro, const AdvantageBatch& adv_batch) {
     const PpoConfig& ppo = config_.ppo;
     const std::int64_t B = ro.actions.size(0);
     torch::Tensor advantages = from_vector(adv_batch.advantages);
@@ -638,7 +632,7 @@ class Trainer {
     std::vector<std::pair<ObsField, torch::Tensor>> mirrored_obs;
     if (mirror_)
       for (const auto& [f, t] : ro.obs) mirrored_obs.emplace_back(f, mirror_->field(f, t));
-    UpdateStats s;
+    LossFigures s;
     int updates = 0;
     net_->train();
     for (int epoch = 0; epoch < ppo.epochs; ++epoch) {
@@ -657,7 +651,7 @@ class Trainer {
           // zero-weighted loss on one sample, so that its gradients exist and are 0)
           if (idx.numel() == 0) idx = torch::zeros({1}, torch::kLong);
         }
-        const MinibatchResult r = minibatch_gradients(ro, idx, advantages, returns, mirrored_obs);
+        const LossFigures r = minibatch_gradients(ro, idx, advantages, returns, mirrored_obs);
         if (ppo.schedule == LearningRateSchedule::kAdaptive) {
           // the KL over the whole minibatch (a per-sample mean, like the loss)
           std::vector<double> k{weight * r.kl};
@@ -675,20 +669,15 @@ class Trainer {
         torch::nn::utils::clip_grad_norm_(net_->parameters(), ppo.grad_norm_cap);
         optimizer_->step();
         // weighted by the rank's share; summed over ranks below: the whole minibatch's values
-        s.surrogate += weight * r.surrogate;
-        s.value += weight * r.value;
-        s.entropy += weight * r.entropy;
-        s.kl += weight * r.kl;
-        s.clip_fraction += weight * r.clip_fraction;
-        s.symmetry += weight * r.symmetry;
+        s.add_scaled(r, weight);
         ++updates;
       }
     }
     if (ranks_ > 1) {
-      std::vector<double> sums{s.surrogate, s.value, s.entropy, s.kl, s.clip_fraction, s.symmetry};
+      std::vector<double> sums{s.surrogate, s.value, s.entropy, s.kl, s.clip_fraction, s.symmetry, s.total};
       sum_over_ranks(&sums);
       s.surrogate = sums[0], s.value = sums[1], s.entropy = sums[2], s.kl = sums[3];
-      s.clip_fraction = sums[4], s.symmetry = sums[5];
+      s.clip_fraction = sums[4], s.symmetry = sums[5], s.total = sums[6];
     }
     net_->eval();
     for (const auto& p : net_->parameters())
@@ -701,6 +690,7 @@ class Trainer {
     s.kl /= updates;
     s.clip_fraction /= updates;
     s.symmetry /= updates;
+    s.total /= updates;
     return s;
   }
 

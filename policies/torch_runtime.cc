@@ -59,12 +59,14 @@ void set_blas_threads(int threads) {
   // many threads to use: it keeps its own pool of one thread per core, and at batch 1 on a busy
   // machine the hand-offs to that pool cost more wall time than the products (measured: 10.6 ms
   // wall for 0.38 ms CPU per blind forward). Set it here when OpenBLAS is what got loaded.
+  // looked up once: the trainer calls this twice per iteration
   using SetThreads = void (*)(int);
-  if (void* fn = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) {
-    SetThreads set;
-    std::memcpy(&set, &fn, sizeof set);
-    set(threads);
-  }
+  static const SetThreads set = [] {
+    SetThreads f = nullptr;
+    if (void* fn = dlsym(RTLD_DEFAULT, "openblas_set_num_threads")) std::memcpy(&f, &fn, sizeof f);
+    return f;
+  }();
+  if (set) set(threads);
 }
 
 void keep_freed_memory_for_reuse() {
