@@ -7,6 +7,8 @@
 // one MPI rank's slice of a run's environments, and then its environments are exactly the ones
 // a single VecEnv over all of them would step (same seeds, types, initial levels).
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -52,19 +54,27 @@ class VecEnv {
   // Fills `obs` (allocated here for N environments and config.fields).
   void write_observations(Observation* obs);
 
-  // Ends every running episode without a curriculum update and starts each environment's next
-  // episode. The trainer does this at each checkpoint, so that a run resumed from one continues
-  // exactly as the uninterrupted run did (no Bullet state needs saving).
-  void restart_all();
-
-  // What a checkpoint needs to continue: each environment's next episode index and its level.
+  // What a checkpoint needs to continue exactly where the run is, mid-episode: each environment's
+  // running episode (its index, its level, and the actions it has taken since it started) and a
+  // fingerprint of where that left it. An episode is a deterministic function of its index, its
+  // tile and its actions (every draw comes from the (run seed, env, episode) streams, the Bullet
+  // world is rebuilt at each reset, observations are read without side effects), so replaying
+  // the actions rebuilds the state exactly, and no Bullet state needs saving. Checkpoints then
+  // end no episode (until session 11 they restarted all, cutting every training episode short).
   struct ResumeState {
-    std::vector<std::uint64_t> next_episode;
+    std::vector<std::uint64_t> running_episode;
     std::vector<int> level;
+    std::vector<std::vector<float>> actions;  // per environment: steps x kNumActions, row-major
+    // per environment: sim time (s) and base position x, y, z (m, world) after those actions
+    std::vector<std::array<double, 4>> fingerprint;
   };
   ResumeState resume_state() const;
-  // Restores `state` (sizes must match num_envs) and starts every environment's next episode.
-  void restore_and_restart(const ResumeState& state);
+  // Restarts each environment's running episode of `state` and replays its actions (sizes must
+  // match num_envs; an environment with no actions starts its episode afresh, with no
+  // fingerprint to compare). Returns how many environments the replay did not bring to their
+  // fingerprint (0 when the build and machine compute as the checkpoint's did); those go on from
+  // where the replay left them.
+  int restore(const ResumeState& state);
 
   const Env& env(int i) const { return *envs_.at(static_cast<std::size_t>(i)); }
   const TerrainCurriculum& curriculum() const { return curriculum_; }
@@ -74,13 +84,18 @@ class VecEnv {
 
  private:
   void start_episode(std::size_t i);
+  // Steps environment i (actions: kNumActions floats); a finished episode updates the curriculum
+  // and the next one starts. Returns whether the episode ended.
+  bool step_env(std::size_t i, const float* action);
+  std::array<double, 4> fingerprint(std::size_t i) const;
 
   VecEnvConfig config_;
   std::shared_ptr<const RobotAsset> robot_;
   std::shared_ptr<const TerrainGrid> grid_;
   ThreadPool pool_;
   std::vector<std::unique_ptr<Env>> envs_;
-  std::vector<std::uint64_t> episode_;
+  std::vector<std::uint64_t> episode_;  // per environment: the index of its next episode
+  std::vector<std::vector<float>> actions_since_start_;  // of the running episode, for resume_state
   std::vector<EpisodeStats> last_stats_;
   TerrainCurriculum curriculum_;
   VecStepResult result_;

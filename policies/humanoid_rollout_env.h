@@ -23,11 +23,8 @@ class HumanoidRolloutEnv final : public RolloutEnv {
   void reset_all() override { venv_->reset_all(); }
   const VecStepResult& step(const std::vector<float>& actions) override { return venv_->step(actions); }
   void write_observations(Observation* obs) override { venv_->write_observations(obs); }
-  void restart_all() override { venv_->restart_all(); }
   VecEnv::ResumeState resume_state() const override { return venv_->resume_state(); }
-  void restore_and_restart(const VecEnv::ResumeState& state) override {
-    venv_->restore_and_restart(state);
-  }
+  int restore(const VecEnv::ResumeState& state) override { return venv_->restore(state); }
   bool forward_command(int i) const override { return venv_->env(i).command().x() > 0; }
   const EpisodeStats& last_episode(int i) const override { return venv_->last_episode(i); }
   const TerrainCurriculum& curriculum() const override { return venv_->curriculum(); }

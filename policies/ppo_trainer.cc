@@ -35,6 +35,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 #include "core/atomic_file.h"
@@ -251,7 +252,20 @@ class Trainer {
   TrainSummary run() {
     std::filesystem::create_directories(options_.out_dir);
     if (options_.resume) {
+      const Clock::time_point replay_start = Clock::now();
       load_state();
+      std::vector<double> diverged{static_cast<double>(replay_diverged_)};
+      sum_over_ranks(&diverged);
+      if (rank_ == 0 && options_.progress)
+        std::cerr << "train: resumed at iteration " << iteration_ << ", the running episodes replayed in "
+                  << seconds_since(replay_start) << " s\n";
+      if (rank_ == 0 && diverged[0] > 0)
+        std::cerr << "train: warning: " << diverged[0] << " of " << config_.num_envs * ranks_
+                  << " environments did not replay to the state they were checkpointed in (a build or "
+                     "machine that computes differently from the one that wrote "
+                  << (options_.out_dir / kStateFile).string()
+                  << "?); they go on from where the replay left them, so this run is no longer an exact "
+                     "continuation\n";
     } else {
       if (!options_.init_from.empty()) warm_start();
       venv_->reset_all();
@@ -696,9 +710,61 @@ class Trainer {
 
   // ---- checkpoints ----------------------------------------------------------------------------
 
-  nlohmann::json venv_state_json() const {
+  // This rank's running episodes (VecEnv::ResumeState): indices, levels, fingerprints and step
+  // counts as JSON, the actions as the bytes of their floats (bit for bit; JSON would round them).
+  struct EnvStateParts {
+    std::string json;
+    std::string action_bytes;
+  };
+  EnvStateParts venv_state_parts() const {
     const VecEnv::ResumeState st = venv_->resume_state();
-    return {{"next_episode", st.next_episode}, {"level", st.level}};
+    std::vector<std::size_t> steps;
+    EnvStateParts parts;
+    for (const std::vector<float>& a : st.actions) {
+      steps.push_back(a.size() / kNumActions);
+      parts.action_bytes.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(float));
+    }
+    parts.json = nlohmann::json{{"running_episode", st.running_episode},
+                                {"level", st.level},
+                                {"replay_steps", steps},
+                                {"fingerprint", st.fingerprint}}
+                     .dump();
+    return parts;
+  }
+
+  // Name of rank r's actions in the trainer state archive.
+  static std::string actions_entry(int rank) { return "env_actions_rank_" + std::to_string(rank); }
+
+  // The environment state of this rank from a trainer state: a state of format 2 continues the
+  // running episodes by replay; format 1 (until session 11) restarted every environment at each
+  // checkpoint, so its environments start their `next_episode` afresh.
+  VecEnv::ResumeState read_venv_state(torch::serialize::InputArchive& archive, const nlohmann::json& mine) const {
+    VecEnv::ResumeState rs;
+    rs.level = mine.at("level").get<std::vector<int>>();
+    const std::size_t n = rs.level.size();
+    if (!mine.contains("running_episode")) {
+      rs.running_episode = mine.at("next_episode").get<std::vector<std::uint64_t>>();
+      rs.actions.assign(n, {});
+      rs.fingerprint.assign(n, {});
+      return rs;
+    }
+    rs.running_episode = mine.at("running_episode").get<std::vector<std::uint64_t>>();
+    rs.fingerprint = mine.at("fingerprint").get<std::vector<std::array<double, 4>>>();
+    const auto steps = mine.at("replay_steps").get<std::vector<std::size_t>>();
+    torch::Tensor flat;
+    archive.read(actions_entry(rank_), flat);
+    std::size_t total = 0;
+    for (std::size_t k : steps) total += k * kNumActions;
+    if (flat.scalar_type() != torch::kFloat32 || static_cast<std::size_t>(flat.numel()) != total)
+      throw std::runtime_error("entry '" + actions_entry(rank_) + "' holds " + std::to_string(flat.numel()) +
+                               " values, field 'replay_steps' says " + std::to_string(total) + " floats");
+    flat = flat.contiguous();
+    const float* p = flat.data_ptr<float>();
+    for (std::size_t k : steps) {
+      rs.actions.emplace_back(p, p + k * kNumActions);
+      p += k * kNumActions;
+    }
+    return rs;
   }
 
   CheckpointMeta checkpoint_meta() const {
@@ -724,14 +790,16 @@ class Trainer {
                                ": the MPI ranks' weights differ (gradient averaging is broken)");
   }
 
-  // Saves the state (rank 0 writes; every rank's environment state is gathered to it), then
-  // starts every environment's next episode.
+  // Saves the state (rank 0 writes; every rank's environment state is gathered to it). The
+  // episodes run on: a resume replays them (VecEnv::ResumeState).
   void checkpoint() {
     check_ranks_agree();
-    const std::vector<std::string> per_rank = mpi::gather_strings_to_root(venv_state_json().dump());
+    const EnvStateParts mine = venv_state_parts();
+    const std::vector<std::string> per_rank = mpi::gather_strings_to_root(mine.json);
+    const std::vector<std::string> per_rank_actions = mpi::gather_strings_to_root(mine.action_bytes);
     if (rank_ == 0) {
       nlohmann::json state = {
-          {"format", "unipoint-trainer-state-1"},
+          {"format", "unipoint-trainer-state-2"},
           {"policy", std::string(network_kind_info(config_.policy).name)},
           {"gait_clock", config_.network.gait_clock},
           {"iteration", iteration_},
@@ -749,6 +817,12 @@ class Trainer {
       state["envs"] = envs;
       torch::serialize::OutputArchive archive;
       archive.write("state", c10::IValue(state.dump()));
+      for (std::size_t r = 0; r < per_rank_actions.size(); ++r) {
+        const std::string& bytes = per_rank_actions[r];
+        torch::Tensor t = torch::empty({static_cast<std::int64_t>(bytes.size() / sizeof(float))}, torch::kFloat32);
+        std::memcpy(t.data_ptr<float>(), bytes.data(), bytes.size());
+        archive.write(actions_entry(static_cast<int>(r)), t);
+      }
       torch::serialize::OutputArchive model, optim;
       net_->save(model);
       optimizer_->save(optim);
@@ -792,8 +866,6 @@ class Trainer {
       write_training_card(options_.out_dir, card);
     }
     mpi::barrier();
-    venv_->restart_all();
-    venv_->write_observations(&obs_);
   }
 
   // Opens `dir`'s trainer state; `flag` (--resume, --init-from) names the option in errors.
@@ -952,17 +1024,14 @@ class Trainer {
       // the adaptive schedule's rate is state; a fixed one is the configuration's
       if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
         learning_rate_ = st.at("learning_rate").get<double>();
-      const nlohmann::json& mine = st.at("envs").at(static_cast<std::size_t>(rank_));
-      VecEnv::ResumeState rs;
-      rs.next_episode = mine.at("next_episode").get<std::vector<std::uint64_t>>();
-      rs.level = mine.at("level").get<std::vector<int>>();
+      const VecEnv::ResumeState rs = read_venv_state(archive, st.at("envs").at(static_cast<std::size_t>(rank_)));
       load_network_and_normalizers(archive, st);
       torch::serialize::InputArchive optim;
       archive.read("optimizer", optim);
       optimizer_->load(optim);
       for (auto& group : optimizer_->param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options()).lr(learning_rate_);
-      venv_->restore_and_restart(rs);
+      replay_diverged_ = venv_->restore(rs);
     });
   }
 
@@ -973,6 +1042,7 @@ class Trainer {
   ObsFieldMask fields_ = 0;
   int num_tokens_ = kNumTokens;
   std::unique_ptr<RolloutEnv> venv_;
+  int replay_diverged_ = 0;  // environments a resume's replay did not bring to their fingerprint
   std::unique_ptr<TorchMirror> mirror_;  // set when ppo.symmetry_loss_weight > 0
   std::unique_ptr<NetworkPolicy> policy_;
   nets::ActorCriticImpl* net_ = nullptr;

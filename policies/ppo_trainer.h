@@ -14,10 +14,12 @@
 //   learning_curve.svg episode return and mean terrain level over environment steps
 //
 // Exact resume: every random draw of an iteration comes from streams keyed by (seed, iteration)
-// or by (seed, env, episode), and at every checkpoint all environments start their next episode
-// (the interrupted episodes are cut as time-outs, value-bootstrapped), so no simulator state has to
-// be saved. An uninterrupted run does the same cut at the same iterations, which is what makes
-// "stop at a checkpoint, resume" byte-identical to not stopping.
+// or by (seed, env, episode), and the Bullet world is rebuilt at each episode's start, so an
+// episode in progress is its index plus the actions it has taken: a checkpoint saves those
+// (VecEnv::ResumeState) and a resume replays them, so no simulator state has to be saved and no
+// episode is cut. "Stop at a checkpoint, resume" is byte-identical to not stopping. (Until
+// session 11 every checkpoint restarted all environments instead, which cut every training
+// episode at checkpoint_every x steps_per_env steps; such states still resume, with fresh episodes.)
 
 #include <atomic>
 #include <cstdint>

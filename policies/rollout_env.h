@@ -6,8 +6,8 @@
 //
 // The contract is VecEnv's: step() resets a finished environment before returning, so the next
 // observation of a done environment is the first of its new episode; every random draw comes from
-// streams keyed by (run seed, env, episode), so restart_all() at a checkpoint plus resume_state()
-// is all an exact --resume needs.
+// streams keyed by (run seed, env, episode), so resume_state() (each running episode's index and the
+// actions taken in it) is all an exact --resume needs: restore() replays those actions.
 
 #include <stdexcept>
 #include <vector>
@@ -32,11 +32,11 @@ class RolloutEnv {
   virtual const VecStepResult& step(const std::vector<float>& actions) = 0;
   // Fills `obs` (allocated by the implementation for num_envs and the fields it was built for).
   virtual void write_observations(Observation* obs) = 0;
-  // Ends every running episode without a curriculum update and starts each one's next episode.
-  virtual void restart_all() = 0;
+  // The running episodes, to be continued by restore() (VecEnv::ResumeState).
   virtual VecEnv::ResumeState resume_state() const = 0;
-  // Restores `state` and starts every environment's next episode.
-  virtual void restore_and_restart(const VecEnv::ResumeState& state) = 0;
+  // Restarts the running episodes of `state` and replays their actions; returns how many
+  // environments did not reach their fingerprint (VecEnv::restore).
+  virtual int restore(const VecEnv::ResumeState& state) = 0;
 
   // Whether environment i's current episode has a forward (+x) command: success is counted only
   // for those (the humanoid's tracks are laid out along +x). Read before step().

@@ -28,6 +28,7 @@ struct TrainArgs {
   std::string init_from;
   double action_std = -1;
   int iterations = -1;
+  int checkpoint_every = -1;
   int num_envs = -1;
   int threads = -1;
   std::int64_t seed = -1;
@@ -54,6 +55,7 @@ TrainConfig build_config(const std::filesystem::path& config_yaml, const nlohman
   if (o.contains("seed")) c.seed = o["seed"].get<std::uint64_t>();
   if (o.contains("iterations")) c.iterations = o["iterations"].get<int>();
   if (o.contains("threads")) c.threads = o["threads"].get<int>();
+  if (o.contains("checkpoint_every")) c.checkpoint_every = o["checkpoint_every"].get<int>();
   if (o.contains("init_log_std")) c.network.init_log_std = o["init_log_std"].get<float>();
   finalize_train_config(&c);
   return c;
@@ -80,7 +82,8 @@ void run_train(const TrainArgs& a) {
                                run.at("policy").get<std::string>() + "'");
     if (!a.config.empty() || a.num_envs > 0 || a.seed >= 0 || !a.init_from.empty() || a.action_std > 0)
       throw std::runtime_error("train --resume: the run keeps its configuration, environment count, "
-                               "seed and initialization; only --iterations and --threads may change");
+                               "seed and initialization; only --iterations, --threads and "
+                               "--checkpoint-every may change");
   } else {
     if (a.policy.empty()) throw std::runtime_error("train: give --policy (unipoint, blind, height, cnn, concat, ...)");
     policy_kind(a.policy);  // fails early on an unknown name
@@ -106,9 +109,11 @@ void run_train(const TrainArgs& a) {
     if (a.action_std > 0) run["overrides"]["init_log_std"] = std::log(a.action_std);
     if (!a.init_from.empty()) run["init_from"] = a.init_from;
   }
-  // --iterations and --threads may change from session to session (threads do not change results)
+  // --iterations, --threads and --checkpoint-every may change from session to session (neither
+  // threads nor checkpoints change results: checkpoints end no episode, ppo_trainer.h)
   if (a.iterations > 0) run["overrides"]["iterations"] = a.iterations;
   if (a.threads > 0) run["overrides"]["threads"] = a.threads;
+  if (a.checkpoint_every > 0) run["overrides"]["checkpoint_every"] = a.checkpoint_every;
   const TrainConfig config = build_config(config_copy, run);
   if (mpi::rank() == 0) write_file_atomic(run_json, run.dump(2) + "\n");
 
@@ -155,6 +160,9 @@ CommandRegistrar train_registrar(20, "train", [](CLI::App& app) {
                   "With --init-from: the action noise std to restart exploration at (default: the config's)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--iterations", args->iterations, "Total PPO iterations of the run")->check(CLI::PositiveNumber);
+  sub->add_option("--checkpoint-every", args->checkpoint_every,
+                  "Iterations between checkpoints (the config's checkpoint_every; may change on --resume)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--num-envs", args->num_envs, "Environments per rank")->check(CLI::PositiveNumber);
   sub->add_option("--threads", args->threads, "Simulation threads per rank")->check(CLI::PositiveNumber);
   sub->add_option("--seed", args->seed, "Run seed")->check(CLI::NonNegativeNumber);

@@ -12,11 +12,11 @@ threads: 2
 learn_threads: 1
 update_workers: 2
 iterations: 100000      # effectively "until stopped": SIGINT/SIGTERM checkpoints, --resume goes on
-# Every checkpoint ends all running episodes (docs/training.md, "Exact resume"), so checkpoints
-# must be at least one time limit apart in simulated time: 42 x 24 steps x 0.02 s = 20.2 s >= the
-# 20 s limit. (Session 11 first tried 5, i.e. every episode cut at 2.4 s: no episode ended in 25
-# iterations. The blind configs' 25 cut them at 12 s, short of the goal at their walking speed.)
-checkpoint_every: 42
+# A checkpoint every 10 iterations: ~11 min of UniPoint training on 2 cores. Checkpoints no longer
+# end the running episodes (session 12: a resume replays them, docs/training.md "Exact resume");
+# until then this file said 42, one 20 s time limit, after session 11's first try of 5 had cut
+# every episode at 2.4 s.
+checkpoint_every: 10
 keep_snapshot_every: 500
 ppo:
   schedule: adaptive

@@ -129,5 +129,82 @@ TEST(VecEnv, EnvironmentsWalkTheirTerrainColumnAndResetOnDone) {
   }
 }
 
+// A checkpoint's ResumeState, restored into a fresh VecEnv, continues every running episode
+// exactly: the replayed environments step the same rewards, dones and observations as the ones
+// that never stopped (with the sensors on, whose lag and sweep buffers are part of the state),
+// and a state whose actions were altered is reported as not replaying to its fingerprint.
+void expect_restore_continues_exactly(bool sensors) {
+  static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
+  VecEnvConfig cfg;
+  cfg.num_envs = 4;
+  cfg.run_seed = 42;
+  cfg.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+               field_bit(ObsField::kPrivileged);
+  if (sensors) {
+    cfg.env.simulate_sensors = true;
+    cfg.fields |= field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask);
+  }
+  cfg.curriculum.max_initial_level = 3;
+  VecEnv original(robot, grid, cfg);
+  original.reset_all();
+  auto rng = make_stream(9, 0, 0, StreamPurpose::kGeneric);
+  std::vector<float> actions(4 * kNumActions);
+  auto draw = [&] {
+    for (float& a : actions) a = static_cast<float>(normal(rng, 0.0, 0.5));
+  };
+  int dones_before = 0;
+  for (int s = 0; s < 70; ++s) {
+    draw();
+    const VecStepResult& r = original.step(actions);
+    for (auto d : r.done) dones_before += d;
+  }
+  const VecEnv::ResumeState state = original.resume_state();
+  std::size_t replayed_steps = 0;
+  for (const auto& a : state.actions) replayed_steps += a.size() / kNumActions;
+  // some environments fell and started a second episode: their running episode is not episode 0
+  EXPECT_GT(dones_before, 0);
+  EXPECT_GT(replayed_steps, 0u);
+
+  VecEnv resumed(robot, grid, cfg);
+  EXPECT_EQ(resumed.restore(state), 0);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(resumed.episodes_started(i), original.episodes_started(i)) << "env " << i;
+    EXPECT_EQ(resumed.curriculum().level(i), original.curriculum().level(i)) << "env " << i;
+  }
+  Observation oa, ob;
+  for (int s = 0; s < 60; ++s) {
+    original.write_observations(&oa);
+    resumed.write_observations(&ob);
+    ASSERT_EQ(oa.proprio_history.data, ob.proprio_history.data) << "step " << s;
+    ASSERT_EQ(oa.privileged.data, ob.privileged.data) << "step " << s;
+    if (sensors) {
+      ASSERT_EQ(oa.tokens.data, ob.tokens.data) << "step " << s;
+    }
+    draw();
+    const VecStepResult ra = original.step(actions);
+    const VecStepResult& rb = resumed.step(actions);
+    ASSERT_EQ(ra.reward, rb.reward) << "step " << s;
+    ASSERT_EQ(ra.done, rb.done) << "step " << s;
+  }
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(resumed.curriculum().level(i), original.curriculum().level(i));
+
+  // one altered action value: that environment's replay ends elsewhere
+  VecEnv::ResumeState altered = state;
+  std::size_t longest = 0;
+  for (std::size_t i = 1; i < 4; ++i)
+    if (altered.actions[i].size() > altered.actions[longest].size()) longest = i;
+  altered.actions[longest][0] += 0.5f;
+  VecEnv tampered(robot, grid, cfg);
+  EXPECT_EQ(tampered.restore(altered), 1);
+  altered.actions.pop_back();
+  EXPECT_THROW(tampered.restore(altered), std::invalid_argument);
+}
+
+TEST(VecEnv, ARestoredStateContinuesTheRunningEpisodesExactly) { expect_restore_continues_exactly(false); }
+TEST(VecEnv, ARestoredStateContinuesTheRunningEpisodesExactlyWithSensors) {
+  expect_restore_continues_exactly(true);
+}
+
 }  // namespace
 }  // namespace unipoint

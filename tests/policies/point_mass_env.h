@@ -11,6 +11,7 @@
 // each environment's proprio history, every other entry 0. Its mirror is x -> -x.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -50,6 +51,7 @@ class PointMassEnv final : public RolloutEnv {
     steps_.assign(n, 0);
     return_.assign(n, 0.0);
     episode_.assign(n, 0);
+    actions_.assign(n, {});
     last_.assign(n, EpisodeStats{});
     last_distance_m_.assign(n, 0.0);
     result_.reward.assign(n, 0.0f);
@@ -61,36 +63,16 @@ class PointMassEnv final : public RolloutEnv {
 
   int num_envs() const override { return c_.num_envs; }
   double control_dt_s() const override { return c_.dt_s; }
-  void reset_all() override { restart_all(); }
+  void reset_all() override {
+    for (std::size_t i = 0; i < x_.size(); ++i) start_episode(i);
+  }
 
   const VecStepResult& step(const std::vector<float>& actions) override {
     const auto n = static_cast<std::size_t>(c_.num_envs);
     if (actions.size() != n * kNumActions)
       throw std::invalid_argument("PointMassEnv::step: expected " + std::to_string(n * kNumActions) +
                                   " actions, got " + std::to_string(actions.size()));
-    for (std::size_t i = 0; i < n; ++i) {
-      const double force_n = std::clamp(static_cast<double>(actions[i * kNumActions]), -1.0, 1.0) *
-                             c_.max_force_n;
-      // semi-implicit Euler
-      v_[i] += (force_n - c_.drag_per_s * v_[i]) * c_.dt_s;
-      x_[i] += v_[i] * c_.dt_s;
-      const double reward = -std::abs(x_[i] - goal_[i]) * c_.dt_s;
-      return_[i] += reward;
-      ++steps_[i];
-      result_.reward[i] = static_cast<float>(reward);
-      const bool timeout = steps_[i] >= c_.episode_steps;
-      result_.done[i] = timeout;
-      result_.timeout[i] = timeout;
-      result_.termination[i] = timeout ? Termination::kTimeout : Termination::kNone;
-      if (timeout) {
-        last_[i] = EpisodeStats{};
-        last_[i].steps = steps_[i];
-        last_[i].reward_total = return_[i];
-        last_distance_m_[i] = std::abs(x_[i] - goal_[i]);
-        last_[i].crossed_goal = last_distance_m_[i] < c_.reached_m;
-        start_episode(i);
-      }
-    }
+    for (std::size_t i = 0; i < n; ++i) step_env(i, actions.data() + i * kNumActions);
     return result_;
   }
 
@@ -105,20 +87,31 @@ class PointMassEnv final : public RolloutEnv {
     }
   }
 
-  void restart_all() override {
-    for (std::size_t i = 0; i < x_.size(); ++i) start_episode(i);
-  }
+  // As VecEnv's: each running episode's index and actions, replayed by restore().
   VecEnv::ResumeState resume_state() const override {
     VecEnv::ResumeState s;
-    s.next_episode = episode_;
-    s.level.assign(episode_.size(), 0);
+    for (std::size_t i = 0; i < episode_.size(); ++i) {
+      s.running_episode.push_back(episode_[i] - 1);
+      s.level.push_back(0);
+      s.actions.push_back(actions_[i]);
+      s.fingerprint.push_back(fingerprint(i));
+    }
     return s;
   }
-  void restore_and_restart(const VecEnv::ResumeState& state) override {
-    if (state.next_episode.size() != episode_.size())
-      throw std::invalid_argument("PointMassEnv::restore_and_restart: wrong environment count");
-    episode_ = state.next_episode;
-    restart_all();
+  int restore(const VecEnv::ResumeState& state) override {
+    if (state.running_episode.size() != episode_.size() || state.actions.size() != episode_.size() ||
+        state.fingerprint.size() != episode_.size())
+      throw std::invalid_argument("PointMassEnv::restore: wrong environment count");
+    int diverged = 0;
+    for (std::size_t i = 0; i < episode_.size(); ++i) {
+      episode_[i] = state.running_episode[i];
+      start_episode(i);
+      bool ended = false;
+      for (std::size_t k = 0; k < state.actions[i].size() && !ended; k += kNumActions)
+        ended = step_env(i, state.actions[i].data() + k);
+      diverged += ended || (!state.actions[i].empty() && fingerprint(i) != state.fingerprint[i]);
+    }
+    return diverged;
   }
 
   bool forward_command(int) const override { return true; }  // every episode has a goal
@@ -154,6 +147,35 @@ class PointMassEnv final : public RolloutEnv {
     return TerrainCurriculum(c.num_envs, CurriculumConfig{}, rng);  // all at level 0, never moved
   }
 
+  // One step of environment i (kNumActions floats); returns whether its episode ended (and the
+  // next one started).
+  bool step_env(std::size_t i, const float* action) {
+    actions_[i].insert(actions_[i].end(), action, action + kNumActions);
+    const double force_n = std::clamp(static_cast<double>(action[0]), -1.0, 1.0) * c_.max_force_n;
+    // semi-implicit Euler
+    v_[i] += (force_n - c_.drag_per_s * v_[i]) * c_.dt_s;
+    x_[i] += v_[i] * c_.dt_s;
+    const double reward = -std::abs(x_[i] - goal_[i]) * c_.dt_s;
+    return_[i] += reward;
+    ++steps_[i];
+    result_.reward[i] = static_cast<float>(reward);
+    const bool timeout = steps_[i] >= c_.episode_steps;
+    result_.done[i] = timeout;
+    result_.timeout[i] = timeout;
+    result_.termination[i] = timeout ? Termination::kTimeout : Termination::kNone;
+    if (!timeout) return false;
+    last_[i] = EpisodeStats{};
+    last_[i].steps = steps_[i];
+    last_[i].reward_total = return_[i];
+    last_distance_m_[i] = std::abs(x_[i] - goal_[i]);
+    last_[i].crossed_goal = last_distance_m_[i] < c_.reached_m;
+    start_episode(i);
+    return true;
+  }
+  std::array<double, 4> fingerprint(std::size_t i) const {
+    return {static_cast<double>(steps_[i]), x_[i], v_[i], goal_[i]};
+  }
+
   // Episode k of environment i draws from the stream (seed, i, k), as VecEnv's do.
   void start_episode(std::size_t i) {
     RandomEngine rng = make_stream(c_.seed, i, episode_[i], StreamPurpose::kReset);
@@ -164,12 +186,14 @@ class PointMassEnv final : public RolloutEnv {
     steps_[i] = 0;
     return_[i] = 0.0;
     ++episode_[i];
+    actions_[i].clear();
   }
 
   PointMassConfig c_;
   std::vector<double> x_, v_, goal_, return_;
   std::vector<int> steps_;
-  std::vector<std::uint64_t> episode_;
+  std::vector<std::uint64_t> episode_;  // the index of each environment's next episode
+  std::vector<std::vector<float>> actions_;  // of each running episode, for resume_state()
   std::vector<EpisodeStats> last_;
   std::vector<double> last_distance_m_;
   TerrainCurriculum curriculum_;

@@ -192,9 +192,8 @@ TEST(PpoTrainer, TheSymmetryLossIsRefusedForATaskWithoutAMirror) {
     void reset_all() override { task.reset_all(); }
     const VecStepResult& step(const std::vector<float>& a) override { return task.step(a); }
     void write_observations(Observation* obs) override { task.write_observations(obs); }
-    void restart_all() override { task.restart_all(); }
     VecEnv::ResumeState resume_state() const override { return task.resume_state(); }
-    void restore_and_restart(const VecEnv::ResumeState& s) override { task.restore_and_restart(s); }
+    int restore(const VecEnv::ResumeState& s) override { return task.restore(s); }
     bool forward_command(int i) const override { return task.forward_command(i); }
     const EpisodeStats& last_episode(int i) const override { return task.last_episode(i); }
     const TerrainCurriculum& curriculum() const override { return task.curriculum(); }

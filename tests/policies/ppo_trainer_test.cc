@@ -157,9 +157,12 @@ TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
   EXPECT_TRUE(c.env.domain_randomization);  // the paper's recipe keeps every randomization on
 }
 
+// The uninterrupted run checkpoints only at its end, so the resumed run's episodes must carry on
+// through the checkpoint at iteration 2 as the straight run's did (they last longer than the 8
+// steps of an iteration): a checkpoint that restarted them, as until session 11, fails this.
 TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
   const auto straight = fresh_dir("straight"), resumed = fresh_dir("resumed");
-  train(tiny(4, 2), straight, false);
+  train(tiny(4, 4), straight, false);
   const TrainSummary first = train(tiny(2, 2), resumed, false);
   EXPECT_EQ(first.iterations_done, 2);
   TrainConfig more = tiny(4, 2);
@@ -175,6 +178,10 @@ TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
   for (const char* col : {"iteration", "env_steps", "mean_step_reward", "value_loss", "approx_kl", "mean_level"})
     for (std::size_t i = 0; i < 4; ++i)
       EXPECT_EQ(a.rows[i][a.column(col)], b.rows[i][b.column(col)]) << col << " row " << i;
+  // and a run that checkpoints at every iteration trains as one that never does
+  const auto every = fresh_dir("checkpoint_every_iteration");
+  train(tiny(4, 1), every, false);
+  expect_same_network(straight / "policy.ckpt", every / "policy.ckpt");
   // the card and the curve are written
   EXPECT_TRUE(std::filesystem::exists(resumed / "training_card.md"));
   EXPECT_NE(read_file(resumed / "learning_curve.svg").find("<polyline"), std::string::npos);
