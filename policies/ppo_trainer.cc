@@ -722,7 +722,7 @@ class Trainer {
     EnvStateParts parts;
     for (const std::vector<float>& a : st.actions) {
       steps.push_back(a.size() / kNumActions);
-      parts.action_bytes.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(float));
+      if (!a.empty()) parts.action_bytes.append(reinterpret_cast<const char*>(a.data()), a.size() * sizeof(float));
     }
     parts.json = nlohmann::json{{"running_episode", st.running_episode},
                                 {"level", st.level},
@@ -761,6 +761,10 @@ class Trainer {
     flat = flat.contiguous();
     const float* p = flat.data_ptr<float>();
     for (std::size_t k : steps) {
+      if (k == 0) {  // an episode that had just started (and an empty tensor has no data pointer)
+        rs.actions.emplace_back();
+        continue;
+      }
       rs.actions.emplace_back(p, p + k * kNumActions);
       p += k * kNumActions;
     }
@@ -820,7 +824,7 @@ class Trainer {
       for (std::size_t r = 0; r < per_rank_actions.size(); ++r) {
         const std::string& bytes = per_rank_actions[r];
         torch::Tensor t = torch::empty({static_cast<std::int64_t>(bytes.size() / sizeof(float))}, torch::kFloat32);
-        std::memcpy(t.data_ptr<float>(), bytes.data(), bytes.size());
+        if (!bytes.empty()) std::memcpy(t.data_ptr<float>(), bytes.data(), bytes.size());  // else no data pointer
         archive.write(actions_entry(static_cast<int>(r)), t);
       }
       torch::serialize::OutputArchive model, optim;
