@@ -585,7 +585,10 @@ class Trainer {
     optimizer_->zero_grad();
     const std::int64_t m = idx.numel();
     const int workers = static_cast<int>(std::min<std::int64_t>(config_.update_workers, m));
-    if (workers <= 1) {
+    // pieces of at most update_chunk_samples, at least one per worker
+    const std::int64_t chunk = config_.update_chunk_samples > 0 ? config_.update_chunk_samples : m;
+    const std::int64_t pieces = std::max<std::int64_t>(workers, (m + chunk - 1) / chunk);
+    if (workers <= 1 && pieces == 1) {
       PartLoss p = part_loss(ro, idx, advantages, returns, mirrored_obs);
       p.total.backward();
       return p.figures;
@@ -594,20 +597,45 @@ class Trainer {
     // minibatch and computes the gradient of its part's mean loss (torch::autograd::grad: into its
     // own tensors, so nothing is accumulated concurrently). The minibatch's mean loss is
     // sum_w (m_w/m) loss_w, so its gradient and figures are the parts' weighted by m_w/m, summed
-    // in worker order whatever thread finished first.
+    // in worker order whatever thread finished first. With update_chunk_samples a worker's part
+    // is itself the pieces [m*p/P, m*(p+1)/P) of its share of the P pieces, whose gradients and
+    // figures it sums weighted by m_p/m_w, in piece order.
     const std::vector<torch::Tensor> params = net_->parameters();
     std::vector<std::vector<torch::Tensor>> grads(static_cast<std::size_t>(workers));
     std::vector<LossFigures> figures(static_cast<std::size_t>(workers));
     std::vector<double> share(static_cast<std::size_t>(workers));
-    update_pool_->parallel_for(static_cast<std::size_t>(workers), [&](std::size_t w) {
-      const std::int64_t begin = m * static_cast<std::int64_t>(w) / workers;
-      const std::int64_t end = m * static_cast<std::int64_t>(w + 1) / workers;
+    auto work = [&](std::size_t w) {
+      const std::int64_t first_piece = pieces * static_cast<std::int64_t>(w) / workers;
+      const std::int64_t end_piece = pieces * static_cast<std::int64_t>(w + 1) / workers;
+      const std::int64_t begin = m * first_piece / pieces, end = m * end_piece / pieces;
       share[w] = static_cast<double>(end - begin) / static_cast<double>(m);
-      PartLoss p = part_loss(ro, idx.slice(0, begin, end), advantages, returns, mirrored_obs);
-      grads[w] = torch::autograd::grad({p.total}, params, /*grad_outputs=*/{}, /*retain_graph=*/false,
-                                       /*create_graph=*/false, /*allow_unused=*/true);
-      figures[w] = p.figures;
-    });
+      for (std::int64_t piece = first_piece; piece < end_piece; ++piece) {
+        const std::int64_t b = m * piece / pieces, e = m * (piece + 1) / pieces;
+        PartLoss p = part_loss(ro, idx.slice(0, b, e), advantages, returns, mirrored_obs);
+        std::vector<torch::Tensor> g = torch::autograd::grad({p.total}, params, /*grad_outputs=*/{},
+                                                             /*retain_graph=*/false, /*create_graph=*/false,
+                                                             /*allow_unused=*/true);
+        if (end_piece - first_piece == 1) {  // one piece: the part itself
+          grads[w] = std::move(g);
+          figures[w] = p.figures;
+          break;
+        }
+        const double piece_share = static_cast<double>(e - b) / static_cast<double>(end - begin);
+        figures[w].add_scaled(p.figures, piece_share);
+        torch::NoGradGuard no_grad;
+        if (grads[w].empty()) grads[w].resize(params.size());
+        for (std::size_t j = 0; j < params.size(); ++j) {
+          if (!g[j].defined()) continue;
+          torch::Tensor& acc = grads[w][j];
+          acc = acc.defined() ? acc.add(g[j], piece_share) : g[j].mul(piece_share);
+        }
+      }
+    };
+    if (workers > 1) {
+      update_pool_->parallel_for(static_cast<std::size_t>(workers), work);
+    } else {
+      work(0);
+    }
     LossFigures r;
     for (std::size_t w = 0; w < grads.size(); ++w) r.add_scaled(figures[w], share[w]);
     torch::NoGradGuard no_grad;

@@ -85,6 +85,7 @@ TrainConfig read_train_config(const ConfigNode& node) {
   r.read("threads", &c.threads);
   r.read("learn_threads", &c.learn_threads);
   r.read("update_workers", &c.update_workers);
+  r.read("update_chunk_samples", &c.update_chunk_samples);
   r.read("iterations", &c.iterations);
   r.read("checkpoint_every", &c.checkpoint_every);
   r.read("keep_snapshot_every", &c.keep_snapshot_every);
@@ -121,6 +122,8 @@ TrainConfig read_train_config(const ConfigNode& node) {
     node.fail_key("update_workers", "expected learn_threads: 1 beside update_workers > 1 (each "
                                     "worker runs OpenBLAS on one thread), got learn_threads: " +
                                         std::to_string(c.learn_threads));
+  if (c.update_chunk_samples < 0)
+    node.fail_key("update_chunk_samples", "expected 0 (no chunks) or a positive number of samples");
   if (c.iterations < 1) node.fail_key("iterations", "expected at least 1 iteration");
   if (c.checkpoint_every < 1) node.fail_key("checkpoint_every", "expected at least 1 iteration");
   if (c.ppo.minibatches > c.num_envs * c.ppo.steps_per_env)

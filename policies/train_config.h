@@ -71,6 +71,12 @@ struct TrainConfig {
   // where 2 BLAS threads gained nothing (results/perf/train.md). Needs learn_threads 1. A run
   // repeats itself with the same update_workers; other values differ in the low bits.
   int update_workers = 1;
+  // At most this many samples in one forward and backward of the update (0: a worker's whole
+  // part of the minibatch): a part is cut into contiguous pieces whose gradients the worker sums
+  // weighted by their shares, so the result is the part's gradient up to the order of sums, as
+  // with update_workers. Smaller pieces keep the point encoder's activations (400 tokens x 32
+  // per sample) in cache; a run repeats itself with the same setting.
+  int update_chunk_samples = 0;
   // The actor's mean head starts with its weights times this and a zero bias, so that the first
   // actions are the default standing pose plus exploration noise. With torch's plain init the
   // untrained mean is a random posture (|a| ~0.4 per joint) and every first episode is a fall.
@@ -83,7 +89,8 @@ struct TrainConfig {
   CurriculumConfig curriculum;
 };
 
-// Reads {policy, seed, num_envs, threads, iterations, checkpoint_every, keep_snapshot_every,
+// Reads {policy, seed, num_envs, threads, learn_threads, update_workers, update_chunk_samples,
+// iterations, checkpoint_every, keep_snapshot_every,
 // network: {log_std_mode, init_log_std, mean_head_init_scale, gait_clock}, ppo: {...}, env: {...read_env_config},
 // curriculum: {max_initial_level}}. Unknown keys are errors naming the file and key.
 TrainConfig read_train_config(const ConfigNode& node);

@@ -2,8 +2,8 @@
 # session 11 (policies/checkpoints/blind_gait): blind_gait_upright_waist.yaml's recipe (fifteen
 # documented deviations from the paper, listed there and in the files it names) with the update
 # split over 2 data-parallel workers instead of 2 OpenBLAS threads, which trains UniPoint ~1.4x
-# and the depth CNN ~1.8x faster on 2 cores (results/perf/train.md); a machine setting, not a
-# change of the recipe. The sensors and their degradation are the environment's defaults (the
+# and the depth CNN ~1.8x faster on 2 cores (results/perf/train.md), and in pieces of 48 samples
+# (session 12); machine settings, not changes of the recipe. The sensors and their degradation are the environment's defaults (the
 # paper's), with self-occlusion and crop-aware casting as below.
 #   unipoint train --policy unipoint --config policies/configs/perceptive_upright.yaml \
 #     --init-from policies/checkpoints/blind_gait --action-std 0.275 --out NEW
@@ -11,6 +11,7 @@ num_envs: 256
 threads: 2
 learn_threads: 1
 update_workers: 2
+update_chunk_samples: 48  # the update 1.4x faster (docs/training.md, "Update chunks")
 iterations: 100000      # effectively "until stopped": SIGINT/SIGTERM checkpoints, --resume goes on
 # A checkpoint every 10 iterations: ~11 min of UniPoint training on 2 cores. Checkpoints no longer
 # end the running episodes (session 12: a resume replays them, docs/training.md "Exact resume");

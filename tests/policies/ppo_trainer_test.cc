@@ -232,6 +232,42 @@ TEST(PpoTrainer, UpdateWorkersComputeTheSameUpdateAndRepeatThemselves) {
   }
 }
 
+// update_chunk_samples cuts each worker's part into pieces (here minibatches of 16 samples: with
+// 2 workers and pieces of at most 5, 4 pieces of 4; with 1 worker and at most 3, 6 pieces of 2
+// or 3) whose gradients are summed by share: the same update up to the order of sums, repeated
+// exactly. Measured: outputs within 3.0e-7 (2 x 5) and 6.0e-7 (1 x 3) of the unchunked run; with
+// the pieces' gradients summed unweighted, the 1 x 3 run is 0.41 apart (the 2 x 5 one is not:
+// its pieces are equal, and Adam and the norm clip ignore a gradient's overall scale).
+TEST(PpoTrainer, UpdateChunksComputeTheSameUpdateAndRepeatThemselves) {
+  TrainConfig c = tiny(1, 1);
+  c.ppo.symmetry_loss_weight = 0.5;
+  const auto whole = fresh_dir("chunks_none");
+  train(c, whole, false);
+  const std::vector<float> reference = outputs(whole / "policy.ckpt");
+  for (const auto& [workers, chunk] : {std::pair{2, 5}, std::pair{1, 3}}) {
+    c.update_workers = workers;
+    c.update_chunk_samples = chunk;
+    const std::string name = "chunks_" + std::to_string(workers) + "x" + std::to_string(chunk);
+    const auto dir = fresh_dir(name), again = fresh_dir(name + "b");
+    train(c, dir, false);
+    train(c, again, false);
+    expect_same_network(dir / "policy.ckpt", again / "policy.ckpt");
+    const std::vector<float> out = outputs(dir / "policy.ckpt");
+    ASSERT_EQ(out.size(), reference.size());
+    double max_diff = 0, max_abs = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      max_diff = std::max(max_diff, static_cast<double>(std::abs(out[i] - reference[i])));
+      max_abs = std::max(max_abs, static_cast<double>(std::abs(reference[i])));
+    }
+    EXPECT_LT(max_diff, 1e-5 * std::max(1.0, max_abs)) << name << ": max |a - b| " << max_diff;
+    const LogTable la = read_training_log(whole / "log.csv"), lb = read_training_log(dir / "log.csv");
+    for (const char* col : {"surrogate_loss", "value_loss", "entropy", "approx_kl", "symmetry_loss"}) {
+      const double x = la.rows[0][la.column(col)], y = lb.rows[0][lb.column(col)];
+      EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << name << " " << col;
+    }
+  }
+}
+
 TEST(PpoTrainer, ResumeErrorsSayWhatIsWrong) {
   const auto empty = fresh_dir("empty");
   std::filesystem::create_directories(empty);
