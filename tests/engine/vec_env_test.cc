@@ -55,16 +55,32 @@ TEST(VecEnv, OneAndTwoThreadsGiveIdenticalRollouts) {
   EXPECT_GT(dones, 0) << "the test must cover automatic resets";
 }
 
-// A VecEnv over environments [2, 4) of a run (first_env = 2: one MPI rank's share) steps
-// exactly what environments 2 and 3 of the whole run's VecEnv step, given the same actions.
-TEST(VecEnv, ASliceStepsThoseEnvironmentsOfTheWholeRun) {
+// The DR02 model and the default terrain grid, loaded once for the tests that share them.
+std::shared_ptr<const RobotAsset> shared_robot() {
   static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
+  return robot;
+}
+std::shared_ptr<const TerrainGrid> shared_grid() {
   static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
+  return grid;
+}
+
+// 4 environments of run seed 42 writing proprioception, command and the privileged vector.
+VecEnvConfig four_envs_proprio() {
   VecEnvConfig cfg;
   cfg.num_envs = 4;
   cfg.run_seed = 42;
   cfg.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
                field_bit(ObsField::kPrivileged);
+  return cfg;
+}
+
+// A VecEnv over environments [2, 4) of a run (first_env = 2: one MPI rank's share) steps
+// exactly what environments 2 and 3 of the whole run's VecEnv step, given the same actions.
+TEST(VecEnv, ASliceStepsThoseEnvironmentsOfTheWholeRun) {
+  const auto robot = shared_robot();
+  const auto grid = shared_grid();
+  VecEnvConfig cfg = four_envs_proprio();
   cfg.curriculum.max_initial_level = 3;
   VecEnv whole(robot, grid, cfg);
   cfg.num_envs = 2;
@@ -134,13 +150,9 @@ TEST(VecEnv, EnvironmentsWalkTheirTerrainColumnAndResetOnDone) {
 // that never stopped (with the sensors on, whose lag and sweep buffers are part of the state),
 // and a state whose actions were altered is reported as not replaying to its fingerprint.
 void expect_restore_continues_exactly(bool sensors) {
-  static const auto robot = std::make_shared<const RobotAsset>(load_robot(default_robot_yaml()));
-  static const auto grid = std::make_shared<const TerrainGrid>(TerrainGridOptions{});
-  VecEnvConfig cfg;
-  cfg.num_envs = 4;
-  cfg.run_seed = 42;
-  cfg.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
-               field_bit(ObsField::kPrivileged);
+  const auto robot = shared_robot();
+  const auto grid = shared_grid();
+  VecEnvConfig cfg = four_envs_proprio();
   if (sensors) {
     cfg.env.simulate_sensors = true;
     cfg.fields |= field_bit(ObsField::kTokens) | field_bit(ObsField::kTokenMask);
