@@ -15,8 +15,8 @@ update_chunk_samples: 48  # the update 1.4x faster (docs/training.md, "Update ch
 iterations: 100000      # effectively "until stopped": SIGINT/SIGTERM checkpoints, --resume goes on
 # A checkpoint every 10 iterations: ~11 min of UniPoint training on 2 cores. Checkpoints no longer
 # end the running episodes (session 12: a resume replays them, docs/training.md "Exact resume");
-# until then this file said 42, one 20 s time limit, after session 11's first try of 5 had cut
-# every episode at 2.4 s.
+# until then this file said 42 (20.2 s of simulated time, more than any tile's time limit of
+# 9-17 s), after session 11's first try of 5 had cut every episode at 2.4 s.
 checkpoint_every: 10
 keep_snapshot_every: 500
 ppo:
