@@ -622,13 +622,7 @@ class Trainer {
         }
         const double piece_share = static_cast<double>(e - b) / static_cast<double>(end - begin);
         figures[w].add_scaled(p.figures, piece_share);
-        torch::NoGradGuard no_grad;
-        if (grads[w].empty()) grads[w].resize(params.size());
-        for (std::size_t j = 0; j < params.size(); ++j) {
-          if (!g[j].defined()) continue;
-          torch::Tensor& acc = grads[w][j];
-          acc = acc.defined() ? acc.add(g[j], piece_share) : g[j].mul(piece_share);
-        }
+        add_scaled_gradients(g, piece_share, &grads[w]);
       }
     };
     if (workers > 1) {
@@ -637,18 +631,28 @@ class Trainer {
       work(0);
     }
     LossFigures r;
-    for (std::size_t w = 0; w < grads.size(); ++w) r.add_scaled(figures[w], share[w]);
-    torch::NoGradGuard no_grad;
-    for (std::size_t j = 0; j < params.size(); ++j) {
-      torch::Tensor sum;
-      for (std::size_t w = 0; w < grads.size(); ++w) {
-        const torch::Tensor& g = grads[w][j];
-        if (!g.defined()) continue;
-        sum = sum.defined() ? sum.add(g, share[w]) : g.mul(share[w]);
-      }
-      if (sum.defined()) params[j].mutable_grad() = sum;
+    std::vector<torch::Tensor> sum;
+    for (std::size_t w = 0; w < grads.size(); ++w) {
+      r.add_scaled(figures[w], share[w]);
+      add_scaled_gradients(grads[w], share[w], &sum);
     }
+    for (std::size_t j = 0; j < params.size(); ++j)
+      if (sum[j].defined()) params[j].mutable_grad() = sum[j];
     return r;
+  }
+
+  // *sum += weight * g, per parameter, for the parameters g has a gradient of (*sum is sized to
+  // g on first use; a parameter's first term is weight * g). The parts of a minibatch combine
+  // through this in a fixed order, so a run repeats itself bit for bit.
+  static void add_scaled_gradients(const std::vector<torch::Tensor>& g, double weight,
+                                   std::vector<torch::Tensor>* sum) {
+    torch::NoGradGuard no_grad;
+    if (sum->empty()) sum->resize(g.size());
+    for (std::size_t j = 0; j < g.size(); ++j) {
+      if (!g[j].defined()) continue;
+      torch::Tensor& acc = (*sum)[j];
+      acc = acc.defined() ? acc.add(g[j], weight) : g[j].mul(weight);
+    }
   }
 
   LossFigures update(const Rollout& ro, const AdvantageBatch& adv_batch) {
