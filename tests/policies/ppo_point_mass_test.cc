@@ -157,12 +157,21 @@ std::pair<double, double> asymmetry(Policy* policy) {
 // The symmetry loss (ppo.symmetry_loss_weight) makes the learned force an odd function of the
 // state, as the task is, even on states the training never visits: trained on the positive half
 // only (x, g >= 0), a policy acts on the mirrored half as it would without the loss only by
-// chance. Measured (release build, 12 iterations each): without the loss |f(o) + f(-o)| averaged
-// 0.246 against |f(o)| 1.12 (22%); with weight 10, 0.053 against 0.79 (7%); with weight 1, 0.126
-// against 1.31 (10%). (Over both halves, a policy learns the symmetry by itself: 0.03 of 0.64.)
+// chance. Both runs start from the same plainly initialized network (torch's init of the mean
+// head, mean_head_init_scale 1, as the humanoid's symmetry test does: not odd to begin with) and
+// draw the same noise, so the loss is the only difference between them; a loss without effect
+// gives a ratio of exactly 1.
+// Measured (release build, 12 iterations, weight 10, seeds 3-8, a Zen 4 machine, 2026-12-22):
+// |f(o) + f(-o)| / |f(o)| 0.061-0.357 without the loss, 0.026-0.075 with it, a ratio of the two
+// of 0.13-0.51 (seed 3: 0.185 and 0.075). With the near-zero mean head of the other tests (scale
+// 0.01) the run without the loss is symmetric by chance too often to compare: 0.054-0.67 without,
+// 0.044-0.12 with, and on seed 3 0.083 against 0.067 on this machine, where an older one had
+// measured 0.22 against 0.07 (the update's floats differ between CPUs: AVX-512 kernels here).
+// Weight 100 is no more symmetric (0.016-0.066): the remainder is not the loss's weight.
 TEST(PpoTrainer, TheSymmetryLossMakesThePolicyMirrorSymmetric) {
   const auto root = std::filesystem::temp_directory_path() / "unipoint_ppo_point_mass_symmetry";
   TrainConfig c = point_mass_config(12);
+  c.mean_head_init_scale = 1.0f;
   train_point_mass(c, root / "off", true);
   c.ppo.symmetry_loss_weight = 10.0;
   train_point_mass(c, root / "on", true);
@@ -172,7 +181,8 @@ TEST(PpoTrainer, TheSymmetryLossMakesThePolicyMirrorSymmetric) {
             << "; with it " << on.first << " of " << on.second << "\n";
   EXPECT_GT(off.second, 0.2) << "the policy learned no force: the comparison says nothing";
   EXPECT_GT(on.second, 0.2) << "the symmetry loss stopped the policy from learning";
-  EXPECT_LT(on.first / on.second, 0.5 * off.first / off.second);
+  EXPECT_LT(on.first / on.second, 0.7 * off.first / off.second);
+  EXPECT_LT(on.first / on.second, 0.1);
   const LogTable log = read_training_log(root / "on" / "log.csv");
   const std::size_t k = log.column("symmetry_loss");
   EXPECT_GT(log.rows.front()[k], 0.0);
