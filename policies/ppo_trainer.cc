@@ -257,7 +257,10 @@ class Trainer {
       std::vector<double> diverged{static_cast<double>(replay_diverged_)};
       sum_over_ranks(&diverged);
       if (rank_ == 0 && options_.progress)
-        std::cerr << "train: resumed at iteration " << iteration_ << ", the running episodes replayed in "
+        std::cerr << "train: resumed at iteration " << iteration_
+                  << (state_has_episodes_ ? ", the running episodes replayed in "
+                                          : ", every environment starting a fresh episode (a state written "
+                                            "before session 12 saves no running episodes) in ")
                   << seconds_since(replay_start) << " s\n";
       if (rank_ == 0 && diverged[0] > 0)
         std::cerr << "train: warning: " << diverged[0] << " of " << config_.num_envs * ranks_
@@ -1060,6 +1063,7 @@ class Trainer {
       // the adaptive schedule's rate is state; a fixed one is the configuration's
       if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
         learning_rate_ = st.at("learning_rate").get<double>();
+      state_has_episodes_ = st.at("envs").at(static_cast<std::size_t>(rank_)).contains("running_episode");
       const VecEnv::ResumeState rs = read_venv_state(archive, st.at("envs").at(static_cast<std::size_t>(rank_)));
       load_network_and_normalizers(archive, st);
       torch::serialize::InputArchive optim;
@@ -1079,6 +1083,7 @@ class Trainer {
   int num_tokens_ = kNumTokens;
   std::unique_ptr<RolloutEnv> venv_;
   int replay_diverged_ = 0;  // environments a resume's replay did not bring to their fingerprint
+  bool state_has_episodes_ = true;  // false for a format-1 state: nothing to replay
   std::unique_ptr<TorchMirror> mirror_;  // set when ppo.symmetry_loss_weight > 0
   std::unique_ptr<NetworkPolicy> policy_;
   nets::ActorCriticImpl* net_ = nullptr;
