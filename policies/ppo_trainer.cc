@@ -259,8 +259,8 @@ class Trainer {
       if (rank_ == 0 && options_.progress)
         std::cerr << "train: resumed at iteration " << iteration_
                   << (state_has_episodes_ ? ", the running episodes replayed in "
-                                          : ", every environment starting a fresh episode (a state written "
-                                            "before session 12 saves no running episodes) in ")
+                                          : ", every environment starting a fresh episode (a "
+                                            "unipoint-trainer-state-1 file saves no running episodes) in ")
                   << seconds_since(replay_start) << " s\n";
       if (rank_ == 0 && diverged[0] > 0)
         std::cerr << "train: warning: " << diverged[0] << " of " << config_.num_envs * ranks_
@@ -773,11 +773,13 @@ class Trainer {
   // The environment state of this rank from a trainer state: a state of format 2 continues the
   // running episodes by replay; format 1 (until session 11) restarted every environment at each
   // checkpoint, so its environments start their `next_episode` afresh.
+  static bool saves_running_episodes(const nlohmann::json& mine) { return mine.contains("running_episode"); }
+
   VecEnv::ResumeState read_venv_state(torch::serialize::InputArchive& archive, const nlohmann::json& mine) const {
     VecEnv::ResumeState rs;
     rs.level = mine.at("level").get<std::vector<int>>();
     const std::size_t n = rs.level.size();
-    if (!mine.contains("running_episode")) {
+    if (!saves_running_episodes(mine)) {
       rs.running_episode = mine.at("next_episode").get<std::vector<std::uint64_t>>();
       rs.actions.assign(n, {});
       rs.fingerprint.assign(n, {});
@@ -1063,8 +1065,9 @@ class Trainer {
       // the adaptive schedule's rate is state; a fixed one is the configuration's
       if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
         learning_rate_ = st.at("learning_rate").get<double>();
-      state_has_episodes_ = st.at("envs").at(static_cast<std::size_t>(rank_)).contains("running_episode");
-      const VecEnv::ResumeState rs = read_venv_state(archive, st.at("envs").at(static_cast<std::size_t>(rank_)));
+      const nlohmann::json& mine = st.at("envs").at(static_cast<std::size_t>(rank_));
+      state_has_episodes_ = saves_running_episodes(mine);
+      const VecEnv::ResumeState rs = read_venv_state(archive, mine);
       load_network_and_normalizers(archive, st);
       torch::serialize::InputArchive optim;
       archive.read("optimizer", optim);
