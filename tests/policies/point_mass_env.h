@@ -35,7 +35,9 @@ struct PointMassConfig {
   double max_force_n = 4.0;       // on 1 kg
   double drag_per_s = 2.0;        // dv/dt = F - drag v
   double start_range_m = 1.0;     // x and g uniform in [-range, range]
-  bool positive_half = false;     // x and g uniform in [0, range]: the task's mirror is never seen
+  // x and g uniform in [0, range] and swapped so that g >= x: every target lies to the right, and
+  // the task's mirror (a target to the left) is never seen
+  bool positive_half = false;
   double reached_m = 0.1;         // an episode ending this close counts as crossed_goal
 };
 
@@ -182,6 +184,7 @@ class PointMassEnv final : public RolloutEnv {
     const double lo = c_.positive_half ? 0.0 : -c_.start_range_m;
     x_[i] = uniform(rng, lo, c_.start_range_m);
     goal_[i] = uniform(rng, lo, c_.start_range_m);
+    if (c_.positive_half && goal_[i] < x_[i]) std::swap(x_[i], goal_[i]);
     v_[i] = 0.0;
     steps_[i] = 0;
     return_[i] = 0.0;

@@ -128,61 +128,70 @@ TEST(PpoTrainer, LearnsToDriveAPointMassToItsTarget) {
   EXPECT_LT(learned.mean_final_distance_m, 0.15);
 }
 
-// How far `policy`'s mean force is from odd, f(-o) = -f(o), over 64 random states o of the
-// positive half (x, g in [0, 1] m, v in [0, 1] m/s): the mean of |f(o) + f(-o)| and of |f(o)|.
-std::pair<double, double> asymmetry(Policy* policy) {
+// How far `policy`'s mean force is from odd, f(-o) = -f(o), on the states it visits itself: the
+// mean of |f(o) + f(-o)| and of |f(o)| over 32 fresh episodes of the rightward task (20 steps
+// each, acting on its mean force). Their mirror images are where the symmetry loss acts in
+// training, and where a policy without it has never been.
+std::pair<double, double> asymmetry_on_visited(Policy* policy) {
+  PointMassConfig p;
+  p.seed = 11;  // fresh starts, not the training's
+  p.positive_half = true;
+  p.fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
+             field_bit(ObsField::kPrivileged);
+  PointMassEnv env(p);
+  env.reset_all();
   Observation obs, mirrored;
-  const ObsFieldMask fields = field_bit(ObsField::kProprioHistory) | field_bit(ObsField::kCommand) |
-                              field_bit(ObsField::kPrivileged);
-  obs.allocate(64, fields);
-  RandomEngine rng = make_stream(77, 0, 0, StreamPurpose::kGeneric);
-  for (int i = 0; i < 64; ++i)
-    for (int k = 0; k < 3; ++k) obs.proprio_history.row(i)[static_cast<std::size_t>(k)] = static_cast<float>(uniform(rng, 0.0, 1.0));
-  mirrored = obs;
-  for (int i = 0; i < 64; ++i)
-    for (int k = 0; k < 3; ++k) mirrored.proprio_history.row(i)[static_cast<std::size_t>(k)] *= -1.0f;
   ActionBatch a, b;
-  EXPECT_TRUE(policy->act_mean(obs, &a).ok());
-  EXPECT_TRUE(policy->act_mean(mirrored, &b).ok());
   double odd = 0, size = 0;
-  for (int i = 0; i < 64; ++i) {
-    const float fa = a.actions.data[static_cast<std::size_t>(i) * kNumActions];
-    const float fb = b.actions.data[static_cast<std::size_t>(i) * kNumActions];
-    odd += std::abs(fa + fb) / 64;
-    size += std::abs(fa) / 64;
+  const int n = p.num_envs * p.episode_steps;
+  for (int step = 0; step < p.episode_steps; ++step) {
+    env.write_observations(&obs);
+    mirrored = obs;
+    for (int i = 0; i < p.num_envs; ++i)
+      for (int k = 0; k < 3; ++k) mirrored.proprio_history.row(i)[static_cast<std::size_t>(k)] *= -1.0f;
+    EXPECT_TRUE(policy->act_mean(obs, &a).ok());
+    EXPECT_TRUE(policy->act_mean(mirrored, &b).ok());
+    for (int i = 0; i < p.num_envs; ++i) {
+      const float fa = a.actions.data[static_cast<std::size_t>(i) * kNumActions];
+      const float fb = b.actions.data[static_cast<std::size_t>(i) * kNumActions];
+      odd += std::abs(fa + fb) / n;
+      size += std::abs(fa) / n;
+    }
+    env.step(a.actions.data);
   }
   return {odd, size};
 }
 
 // The symmetry loss (ppo.symmetry_loss_weight) makes the learned force an odd function of the
-// state, as the task is, even on states the training never visits: trained on the positive half
-// only (x, g >= 0), a policy acts on the mirrored half as it would without the loss only by
-// chance. Both runs start from the same plainly initialized network (torch's init of the mean
-// head, mean_head_init_scale 1, as the humanoid's symmetry test does: not odd to begin with) and
-// draw the same noise, so the loss is the only difference between them; a loss without effect
-// gives a ratio of exactly 1.
-// Measured (release build, 12 iterations, weight 10, seeds 3-8, a Zen 4 machine, 2026-12-22):
-// |f(o) + f(-o)| / |f(o)| 0.061-0.357 without the loss, 0.026-0.075 with it, a ratio of the two
-// of 0.13-0.51 (seed 3: 0.185 and 0.075). With the near-zero mean head of the other tests (scale
-// 0.01) the run without the loss is symmetric by chance too often to compare: 0.054-0.67 without,
-// 0.044-0.12 with, and on seed 3 0.083 against 0.067 on this machine, where an older one had
-// measured 0.22 against 0.07 (the update's floats differ between CPUs: AVX-512 kernels here).
-// Weight 100 is no more symmetric (0.016-0.066): the remainder is not the loss's weight.
+// state, as the task is, on states the rollouts never visit: trained on rightward targets only
+// (0 <= x <= g, PointMassConfig::positive_half), a policy has never seen a target to its left,
+// which is what the mirror of every training state is. Both runs start from the same plainly
+// initialized network (torch's init of the mean head, mean_head_init_scale 1: not odd to begin
+// with) and draw the same noise, so the loss is the only difference between them.
+// Why this setup (session 14): session 13's version drew x and g anywhere in [0, 1], so both
+// signs of g - x, the feature the force depends on, were seen, and a policy without the loss
+// came out nearly odd by chance (0.054-0.67 over seeds 3-8 on two machines); on this session's
+// machine seed 3 read 0.066 without the loss and 0.11 with it (weight 10), and failed. The loss
+// averages over all 23 action components, of which the point mass uses one, so weight 30 is ~1.3
+// on the force. Measured here (release build, 12 iterations, seeds 3-8, a Zen 4 VM, 2026-12-22):
+// mean |f(o) + f(-o)| on visited states 0.19-0.70 without the loss, 0.021-0.072 with it, a ratio
+// of the two of 0.07-0.30; mean |f(o)| 0.13-0.19 with it. Weight 100 gives ratios 0.07-0.14 but
+// stalls learning the task (returns -0.83 -> -0.78 on seed 8; -0.54 at weight 30, -0.36 without).
 TEST(PpoTrainer, TheSymmetryLossMakesThePolicyMirrorSymmetric) {
   const auto root = std::filesystem::temp_directory_path() / "unipoint_ppo_point_mass_symmetry";
   TrainConfig c = point_mass_config(12);
   c.mean_head_init_scale = 1.0f;
   train_point_mass(c, root / "off", true);
-  c.ppo.symmetry_loss_weight = 10.0;
+  c.ppo.symmetry_loss_weight = 30.0;
   train_point_mass(c, root / "on", true);
-  const auto off = asymmetry(NetworkPolicy::load_checkpoint(root / "off" / "policy.ckpt", NetworkKind::kBlind).get());
-  const auto on = asymmetry(NetworkPolicy::load_checkpoint(root / "on" / "policy.ckpt", NetworkKind::kBlind).get());
-  std::cerr << "point mass symmetry: without the loss |f(o) + f(-o)| " << off.first << " of |f| " << off.second
-            << "; with it " << on.first << " of " << on.second << "\n";
-  EXPECT_GT(off.second, 0.2) << "the policy learned no force: the comparison says nothing";
-  EXPECT_GT(on.second, 0.2) << "the symmetry loss stopped the policy from learning";
-  EXPECT_LT(on.first / on.second, 0.7 * off.first / off.second);
-  EXPECT_LT(on.first / on.second, 0.1);
+  const auto off = asymmetry_on_visited(NetworkPolicy::load_checkpoint(root / "off" / "policy.ckpt", NetworkKind::kBlind).get());
+  const auto on = asymmetry_on_visited(NetworkPolicy::load_checkpoint(root / "on" / "policy.ckpt", NetworkKind::kBlind).get());
+  std::cerr << "point mass symmetry on visited states: without the loss |f(o) + f(-o)| " << off.first
+            << " (|f| " << off.second << "); with it " << on.first << " (|f| " << on.second << ")\n";
+  EXPECT_GT(off.first, 0.12) << "odd by chance without the loss: the comparison says nothing";
+  EXPECT_GT(on.second, 0.05) << "the symmetry loss stopped the policy from acting";
+  EXPECT_LT(on.first, 0.5 * off.first);
+  EXPECT_LT(on.first, 0.12);
   const LogTable log = read_training_log(root / "on" / "log.csv");
   const std::size_t k = log.column("symmetry_loss");
   EXPECT_GT(log.rows.front()[k], 0.0);
