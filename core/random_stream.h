@@ -28,6 +28,9 @@ enum class StreamPurpose : std::uint64_t {
   kPointNoise = 13,
   kPointDropout = 14,
   kPointOutliers = 15,
+  kDepthImageNoise = 16,  // the depth-CNN images' degradation (sensors/depth_image_degradation.h)
+  kDepthImageDropout = 17,
+  kDepthImageOutliers = 18,
   kGeneric = 99,
 };
 

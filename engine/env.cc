@@ -591,7 +591,7 @@ void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) cons
     auto r = obs->depth.row(row);
     const std::size_t per_image = static_cast<std::size_t>(kDepthHeight * kDepthWidth);
     for (int c = 0; c < kDepthCameras; ++c) {
-      const DepthImage& img = rig_->depth(c);
+      const DepthImage& img = rig_->policy_depth(c);
       for (std::size_t k = 0; k < per_image; ++k) {
         // invalid (0) and beyond the encoder's range read the maximum range (docs/observation.md)
         const float d = (img.depth_m.size() == per_image) ? img.depth_m[k] : 0.0f;

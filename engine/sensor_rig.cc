@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/observation.h"
 #include "sensors/fast_normal.h"
 
 namespace unipoint {
@@ -46,7 +47,9 @@ void SensorRig::reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t e
   prev_lidar_t_s_ = -1.0;
   lidar_building_S_.clear();
   camera_frames_taken_ = 0;
-  for (DepthImage& d : depth_) d = DepthImage{};
+  for (auto& b : depth_frames_) b = LagBuffer<DepthImage>(config_.degradation.max_frame_lag);
+  for (DepthImage& d : policy_depth_) d = DepthImage{};
+  depth_degrade_rng_ = make_depth_image_streams(run_seed, env, episode);
   pipeline_.reset();
   fused_B_.clear();
   fused_kept_ = 0;
@@ -202,8 +205,7 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
       for (int c = 0; c < 2; ++c) {
         cast(Kind::kCamera, *camera_scenes[c], X_WB, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(),
              0.0f, &ranges_);
-        DepthImage& depth = depth_[static_cast<std::size_t>(c)];
-        depth = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
+        DepthImage depth = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
         // the image shows the robot where it is in view; its points are dropped
         const DepthImage* for_points = &depth;
         if (std::find(on_robot_.begin(), on_robot_.end(), 1) != on_robot_.end()) {
@@ -219,9 +221,16 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
         std::vector<Point> frame_B = buffers[c]->take_spare();
         move_to_base(camera_points_S_, X_BW * *poses[c], &frame_B);
         buffers[c]->push(std::move(frame_B));
+        depth_frames_[static_cast<std::size_t>(c)].push(std::move(depth));
       }
     }
   }
+}
+
+const DepthImage& SensorRig::depth(int camera) const {
+  static const DepthImage kNone;
+  const DepthImage* newest = depth_frames_[static_cast<std::size_t>(camera)].get(0);
+  return newest ? *newest : kNone;
 }
 
 const std::vector<Point>* SensorRig::latest_frame_B(PointSource source) const {
@@ -260,6 +269,23 @@ void SensorRig::end_control_step(const BoxB& torso_B) {
   degrade.outliers(&fused_B_.points);
   for (std::size_t i = kept; i < fused_B_.points.size(); ++i) pipeline_.add_point_B(fused_B_.points[i].p);
   pipeline_.end_frame(sample_rng_);
+
+  // the images a policy reads: as old as the camera points and degraded as they are (the failed
+  // camera, dropout, noise and outliers of the same config), up to what the encoder reads
+  const PointSource sources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};
+  for (std::size_t c = 0; c < 2; ++c) {
+    const DepthImage* frame = depth_frames_[c].get(camera_lag_);
+    if (!frame) frame = depth_frames_[c].get(0);  // not enough history yet: the newest frame
+    DepthImage& image = policy_depth_[c];
+    if (!frame) {
+      image = DepthImage{};
+      continue;
+    }
+    image = *frame;  // copy assignment keeps the storage of the last step's image
+    degrade_depth_image(config_.degradation, config_.degradation.source_off(sources[c]),
+                        static_cast<float>(config_.d435i.min_depth_m()), kDepthMaxRange,
+                        &depth_degrade_rng_, &image);
+  }
 }
 
 }  // namespace unipoint

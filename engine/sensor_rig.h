@@ -1,7 +1,8 @@
 #pragma once
 // The robot's exteroception inside an episode: the head JT128 swept over physics substeps and the
 // two torso D435i cameras at 60 Hz, cast into the terrain's Embree scene, degraded, fused into the
-// base frame and turned into the policy's point tokens (and the depth-CNN baseline's images).
+// base frame and turned into the policy's point tokens (and the depth-CNN baseline's images, as
+// late and as degraded as the camera points: sensors/depth_image_degradation.h).
 //
 // Rotational sweep: every LiDAR ray carries its firing time; each physics substep casts exactly
 // the rays whose time falls inside it, from the head pose at that substep, and the frame's points
@@ -36,6 +37,8 @@
 #include "core/random_stream.h"
 #include "sensors/camera_d435i.h"
 #include "sensors/degradation.h"
+#include "sensors/depth_image_degradation.h"
+#include "sensors/frame_lag_buffer.h"
 #include "sensors/lidar_jt128.h"
 #include "sensors/point_pipeline.h"
 #include "terrains/embree_scene.h"
@@ -90,12 +93,20 @@ class SensorRig {
     return config_.cameras && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
   }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
-  // and pushes one frame of tokens. `torso_B` is the robot's own box, dropped first.
+  // and pushes one frame of tokens; forms the depth images a policy reads (policy_depth()).
+  // `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);
 
   void write_tokens(float* tokens, float* mask) const { pipeline_.write_tokens(tokens, mask); }
-  // The latest camera depth image (m, 0 invalid), `camera` 0 front, 1 rear; empty before the first.
-  const DepthImage& depth(int camera) const { return depth_[static_cast<std::size_t>(camera)]; }
+  // The latest camera depth image as the camera formed it (m, 0 invalid), `camera` 0 front,
+  // 1 rear; empty before the first.
+  const DepthImage& depth(int camera) const;
+  // The depth image a policy reads at the last end_control_step(): the camera's frame of the
+  // episode's camera lag (the newest while there is no older one), degraded by the degradation
+  // config (sensors/depth_image_degradation.h) with its own streams; empty before the first frame.
+  const DepthImage& policy_depth(int camera) const { return policy_depth_[static_cast<std::size_t>(camera)]; }
+  // The episode's camera frame lag (frames), drawn at reset.
+  int camera_lag() const { return camera_lag_; }
   // The fused, degraded cloud of the last control step; its last last_outlier_count() points
   // are the degradation's outliers.
   const PointCloud& last_fused_cloud_B() const { return fused_B_; }
@@ -148,7 +159,11 @@ class SensorRig {
   std::vector<Point> lidar_building_S_;  // the sweep in progress, sensor frame at capture
   FrameLagBuffer lidar_frames_{1}, front_frames_{1}, rear_frames_{1};
   int camera_frames_taken_ = 0;
-  std::array<DepthImage, 2> depth_;
+  std::array<LagBuffer<DepthImage>, 2> depth_frames_{LagBuffer<DepthImage>(1), LagBuffer<DepthImage>(1)};
+  std::array<DepthImage, 2> policy_depth_;
+  DegradationStreams depth_degrade_rng_{make_stream(0, 0, 0, StreamPurpose::kDepthImageNoise),
+                                        make_stream(0, 0, 0, StreamPurpose::kDepthImageDropout),
+                                        make_stream(0, 0, 0, StreamPurpose::kDepthImageOutliers)};
   PointCloud fused_B_;
   std::size_t fused_kept_ = 0;  // fused_B_ before the outliers
   RayCounts counts_;

@@ -177,24 +177,4 @@ void degrade_cloud(const DegradationConfig& c, const BoxB& crop_B, DegradationSt
   add_outliers(c.outlier_fraction, crop_B, rng->outliers, cloud_B);
 }
 
-void FrameLagBuffer::push(std::vector<Point> frame) {
-  frames_.push_back(std::move(frame));
-  while (static_cast<int>(frames_.size()) > max_lag_ + 1) frames_.pop_front();
-}
-
-std::vector<Point> FrameLagBuffer::take_spare() {
-  std::vector<Point> spare;
-  if (static_cast<int>(frames_.size()) == max_lag_ + 1) {
-    spare = std::move(frames_.front());
-    frames_.pop_front();
-    spare.clear();
-  }
-  return spare;
-}
-
-const std::vector<Point>* FrameLagBuffer::get(int lag) const {
-  if (lag < 0 || lag > max_lag_ || static_cast<int>(frames_.size()) <= lag) return nullptr;
-  return &frames_[frames_.size() - 1 - static_cast<std::size_t>(lag)];
-}
-
 }  // namespace unipoint

@@ -15,7 +15,6 @@
 // "4% outliers" means 4 outliers per 100 points the policy sees, in either mode.
 
 #include <array>
-#include <deque>
 #include <optional>
 
 #include "core/config_yaml.h"
@@ -95,24 +94,6 @@ class StreamingDegrader {
   DegradationStreams* rng_;
   std::array<std::size_t, 4> per_source_{};
   std::array<float, 4> latest_time_{};
-};
-
-// 0-1 frame buffer lag of one sensor: push every completed frame, read the one `lag` frames old.
-class FrameLagBuffer {
- public:
-  explicit FrameLagBuffer(int max_lag = 1) : max_lag_(max_lag) {}
-  void reset() { frames_.clear(); }
-  void push(std::vector<Point> frame);
-  // The storage of the frame that the next push() will drop, emptied (an empty vector while the
-  // buffer is not full), so that the next frame can be filled without allocating. Call it just
-  // before filling and pushing that frame: the buffer holds one frame fewer until the push.
-  std::vector<Point> take_spare();
-  // The frame `lag` pushes before the newest (0 = newest); nullptr until enough have arrived.
-  const std::vector<Point>* get(int lag) const;
-
- private:
-  int max_lag_;
-  std::deque<std::vector<Point>> frames_;  // newest at the back, at most max_lag + 1
 };
 
 }  // namespace unipoint

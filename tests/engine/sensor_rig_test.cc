@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <iostream>
 
 #include "engine/env.h"
@@ -225,6 +227,97 @@ TEST(SensorRig, FusedSensorsCoverTheGroundJustAheadOfTheFeet) {
   const auto fused =
       returns_ahead_of_the_toes(true, {PointSource::kLidar, PointSource::kCameraFront}, 0.15);
   for (int hits : fused) EXPECT_GE(hits, 20);
+}
+
+// The depth images a policy reads are the camera frame of the episode's lag: with a 1-frame lag
+// the one before the newest, with 0 the newest (no degradation here, so frame for frame equal).
+// The cameras' stereo noise makes consecutive frames of a still scene differ.
+TEST(SensorRig, DepthImagesReadTheCameraLag) {
+  const Block floor[] = {make_box(-10, 10, -10, 10, -0.2, 0.0)};
+  const EmbreeScene scene(EmbreeDevice::shared(), mesh_from_blocks(floor, "floor"));
+  SensorRigConfig cfg;
+  cfg.lidar = false;
+  cfg.degradation.noise_sigma_m = cfg.degradation.dropout = cfg.degradation.outlier_fraction = 0.0f;
+  cfg.degradation.max_frame_lag = 1;
+  Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
+  X_WB.translation().z() = 1.0;
+  Eigen::Isometry3d X_WS = X_WB;
+  X_WS.rotate(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitY()));  // pitched 46 deg down at the floor
+  int seen_lag[2] = {0, 0};
+  for (std::uint64_t episode = 0; episode < 12; ++episode) {
+    SensorRig rig(cfg);
+    rig.reset(1, 0, episode);
+    const int lag = rig.camera_lag();
+    ASSERT_TRUE(lag == 0 || lag == 1);
+    ++seen_lag[lag];
+    std::vector<std::vector<float>> frames;  // every front frame as the camera formed it
+    const double dt = 0.005;
+    for (int step = 0; step < 5; ++step) {  // 0.1 s of 0.02 s control steps: 6 frames at 60 Hz
+      for (int k = 0; k < 4; ++k) {
+        const double t1 = (step * 4 + k + 1) * dt;
+        const bool due = rig.camera_frame_due(t1);
+        rig.on_substep(t1 - dt, t1, scene, X_WB, X_WS, X_WS, X_WS);
+        if (due) frames.push_back(rig.depth(0).depth_m);
+      }
+      rig.end_control_step(BoxB{});
+      ASSERT_FALSE(frames.empty());
+      const std::size_t want = frames.size() >= 2 ? frames.size() - 1 - lag : frames.size() - 1;
+      EXPECT_EQ(rig.policy_depth(0).depth_m, frames[want]) << "episode " << episode << " step " << step;
+      if (frames.size() >= 2 && lag == 1) {
+        EXPECT_NE(rig.policy_depth(0).depth_m, frames.back());
+      }
+    }
+    std::size_t valid = 0;
+    for (float z : frames.back()) valid += z > 0.0f;
+    EXPECT_GT(valid, frames.back().size() / 2) << "the camera sees the floor";
+  }
+  EXPECT_GT(seen_lag[0], 0);
+  EXPECT_GT(seen_lag[1], 0);
+}
+
+// A protocol's camera failure reaches the depth observation: the failed front camera reads the
+// maximum range everywhere, the rear one still sees the floor; the point loss of the degradation
+// sweep drops its share of the image's valid pixels.
+TEST(SensorRig, DegradationReachesTheDepthObservation) {
+  EnvConfig cfg;
+  cfg.domain_randomization = false;
+  cfg.obs_noise.enabled = false;
+  cfg.simulate_sensors = true;
+  const TerrainTile tile = tile_of(TerrainType::kStairs, 0);
+  const ObsFieldMask m = field_bit(ObsField::kDepth);
+  const std::size_t per_image = static_cast<std::size_t>(kDepthHeight * kDepthWidth);
+  // pixels under the maximum range per camera after 0.1 s, with degradation d
+  const auto near_pixels = [&](const DegradationConfig& d) {
+    Env env(robot(), cfg, 1, 0);
+    env.set_degradation(d);
+    env.reset(tile, 0, Eigen::Vector3d::Zero());
+    for (int i = 0; i < 5; ++i) env.step(Eigen::VectorXd::Zero(kNumActions));
+    Observation obs;
+    obs.allocate(1, m);
+    env.write_observation(m, 0, &obs);
+    std::array<std::size_t, 2> near{0, 0};
+    for (std::size_t c = 0; c < 2; ++c)
+      for (std::size_t k = 0; k < per_image; ++k) near[c] += obs.depth.data[c * per_image + k] < kDepthMaxRange;
+    return near;
+  };
+  DegradationConfig clean;
+  clean.noise_sigma_m = clean.dropout = clean.outlier_fraction = 0.0f;
+  const auto nominal = near_pixels(clean);
+  EXPECT_GT(nominal[0], per_image / 2) << "the front camera, pitched down, sees the floor";
+  EXPECT_GT(nominal[1], 200u) << "so does the rear one, less of it";
+  DegradationConfig front_off = clean;
+  front_off.camera_front_off = true;
+  const auto failed = near_pixels(front_off);
+  EXPECT_EQ(failed[0], 0u);
+  EXPECT_EQ(failed[1], nominal[1]);
+  DegradationConfig loss = clean;
+  loss.dropout = 0.25f;
+  const auto lossy = near_pixels(loss);
+  for (std::size_t c = 0; c < 2; ++c) {
+    // the same frames (the degradation moves nothing): a binomial 75 % of them survive; 4 sigma
+    const double n = static_cast<double>(nominal[c]);
+    EXPECT_NEAR(static_cast<double>(lossy[c]) / n, 0.75, 4.0 * std::sqrt(0.75 * 0.25 / n)) << "camera " << c;
+  }
 }
 
 TEST(SensorRig, SweepShearsByTheMotionDuringTheFrame) { check_sweep(1.0); }

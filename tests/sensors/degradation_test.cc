@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sensors/fast_normal.h"
+#include "sensors/frame_lag_buffer.h"
 
 namespace unipoint {
 namespace {
