@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/config_yaml.h"
+#include "engine/env_config.h"
 #include "policies/network_policy.h"
 
 namespace unipoint {
@@ -59,6 +61,41 @@ TEST(EnvEpisodeRunner, AClockedCheckpointReadsTheClockOfItsEpisodeTime) {
     // an untrained network falls within a second or two, long enough to see the phase turn
     EXPECT_GT(steps, 10) << (clocked ? "clocked" : "plain");
     EXPECT_LT(worst, 1e-6);
+  }
+}
+
+// benchmarks/env_configs/sensors_off.yaml blinds every exteroceptive input a policy can read: the
+// depth CNN's images read the maximum range everywhere and UniPoint gets no valid token, where the
+// default environment gives both something to see.
+TEST(EnvEpisodeRunner, TheSensorsOffEnvConfigLeavesNothingToSee) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_env_runner_sensors_off";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const EnvConfig off = read_env_config(
+      ConfigNode::load_file(std::filesystem::path(UNIPOINT_SOURCE_DIR) / "benchmarks/env_configs/sensors_off.yaml"));
+  for (NetworkKind kind : {NetworkKind::kDepthCnn, NetworkKind::kUniPoint}) {
+    NetworkConfig config;
+    config.kind = kind;
+    const auto ckpt = dir / (std::string(network_kind_info(kind).name) + ".ckpt");
+    NetworkPolicy(config, 3).save_checkpoint(ckpt, {});
+    const Protocol p = one_flat_episode("ckpt:" + ckpt.string());
+    for (bool sensors_off : {false, true}) {
+      EnvEpisodeRunner runner(make_env_runner_shared(p, sensors_off ? off : EnvConfig{}), 0);
+      int steps = 0;
+      std::size_t seen = 0;  // depth pixels under the maximum range, valid tokens
+      runner.run_observed(plan_episodes(p).front(), [&](const EpisodeStepView& v) {
+        if (v.final) return;
+        ++steps;
+        for (float d : v.obs.depth.data) seen += d < kDepthMaxRange;
+        for (float m : v.obs.token_mask.data) seen += m != 0.0f;
+      });
+      EXPECT_GT(steps, 10);
+      if (sensors_off) {
+        EXPECT_EQ(seen, 0u) << network_kind_info(kind).name;
+      } else {
+        EXPECT_GT(seen, 1000u) << network_kind_info(kind).name;
+      }
+    }
   }
 }
 
