@@ -22,7 +22,7 @@ void degrade_depth_image(const DegradationConfig& c, bool camera_off, float min_
     return;
   }
   std::size_t valid = 0;
-  // a tiny positive depth, so that noise never turns a measured pixel into an invalid one
+  // the noise keeps a measured pixel valid and no nearer than the camera can measure
   const float floor_m = std::max(min_depth_m, 1e-3f);
   for (float& z : d) {
     if (z <= 0.0f) continue;

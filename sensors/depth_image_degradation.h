@@ -14,7 +14,8 @@
 //                    pixels"; the points' outliers are uniform in the crop box, the region the
 //                    policy sees, and [min, max] is the image's counterpart: what the encoder reads).
 // The frame lag is the sensor rig's (the image a policy reads is as many frames old as the points).
-// A depth image clipped below min_depth_m by the noise keeps a positive depth: 0 means invalid.
+// The noise never takes a pixel below min_depth_m: 0 means invalid, and nearer than the minimum
+// the camera cannot measure.
 
 #include <cstdint>
 
