@@ -49,6 +49,7 @@ void SensorRig::reset(std::uint64_t run_seed, std::uint64_t env, std::uint64_t e
   camera_frames_taken_ = 0;
   for (auto& b : depth_frames_) b = LagBuffer<DepthImage>(config_.degradation.max_frame_lag);
   for (DepthImage& d : policy_depth_) d = DepthImage{};
+  policy_depth_due_ = false;
   depth_degrade_rng_ = make_depth_image_streams(run_seed, env, episode);
   pipeline_.reset();
   fused_B_.clear();
@@ -269,7 +270,18 @@ void SensorRig::end_control_step(const BoxB& torso_B) {
   degrade.outliers(&fused_B_.points);
   for (std::size_t i = kept; i < fused_B_.points.size(); ++i) pipeline_.add_point_B(fused_B_.points[i].p);
   pipeline_.end_frame(sample_rng_);
+  policy_depth_due_ = true;
+}
 
+const DepthImage& SensorRig::policy_depth(int camera) const {
+  if (policy_depth_due_) {
+    form_policy_depth();
+    policy_depth_due_ = false;
+  }
+  return policy_depth_[static_cast<std::size_t>(camera)];
+}
+
+void SensorRig::form_policy_depth() const {
   // the images a policy reads: as old as the camera points and degraded as they are (the failed
   // camera, dropout, noise and outliers of the same config), up to what the encoder reads
   const PointSource sources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};

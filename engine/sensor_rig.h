@@ -93,7 +93,7 @@ class SensorRig {
     return config_.cameras && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
   }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
-  // and pushes one frame of tokens; forms the depth images a policy reads (policy_depth()).
+  // and pushes one frame of tokens; the depth images a policy reads are due (policy_depth()).
   // `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);
 
@@ -104,7 +104,11 @@ class SensorRig {
   // The depth image a policy reads at the last end_control_step(): the camera's frame of the
   // episode's camera lag (the newest while there is no older one), degraded by the degradation
   // config (sensors/depth_image_degradation.h) with its own streams; empty before the first frame.
-  const DepthImage& policy_depth(int camera) const { return policy_depth_[static_cast<std::size_t>(camera)]; }
+  // Formed, both cameras at once, at the first call after each end_control_step(): the two copies
+  // and ~11,000 draws cost 8 % of a training control step with sensors (perf_sensor,
+  // BM_DepthImageDegradation), which a policy that reads no image should not pay. A policy that
+  // reads them does so every step, so the draws come in the same order as if formed every step.
+  const DepthImage& policy_depth(int camera) const;
   // The episode's camera frame lag (frames), drawn at reset.
   int camera_lag() const { return camera_lag_; }
   // The fused, degraded cloud of the last control step; its last last_outlier_count() points
@@ -136,6 +140,8 @@ class SensorRig {
   // How fast crop-box points seen by the head LiDAR move in the base frame (m/s), from the head's
   // pose now and at the previous substep; 0 at the first substep.
   double lidar_point_speed(const Eigen::Isometry3d& T_B_lidar, double t_s);
+  // Both cameras' policy_depth_ from the lagged frames (end_control_step's last frames).
+  void form_policy_depth() const;
 
   SensorRigConfig config_;
   std::vector<LidarChannel> nominal_channels_;
@@ -160,8 +166,10 @@ class SensorRig {
   FrameLagBuffer lidar_frames_{1}, front_frames_{1}, rear_frames_{1};
   int camera_frames_taken_ = 0;
   std::array<LagBuffer<DepthImage>, 2> depth_frames_{LagBuffer<DepthImage>(1), LagBuffer<DepthImage>(1)};
-  std::array<DepthImage, 2> policy_depth_;
-  DegradationStreams depth_degrade_rng_{make_stream(0, 0, 0, StreamPurpose::kDepthImageNoise),
+  // policy_depth()'s cache (formed on demand, see there)
+  mutable std::array<DepthImage, 2> policy_depth_;
+  mutable bool policy_depth_due_ = false;  // end_control_step() ran since they were last formed
+  mutable DegradationStreams depth_degrade_rng_{make_stream(0, 0, 0, StreamPurpose::kDepthImageNoise),
                                         make_stream(0, 0, 0, StreamPurpose::kDepthImageDropout),
                                         make_stream(0, 0, 0, StreamPurpose::kDepthImageOutliers)};
   PointCloud fused_B_;

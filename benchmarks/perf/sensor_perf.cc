@@ -212,6 +212,33 @@ void BM_SelfOcclusionUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_SelfOcclusionUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+// The depth CNN's image degradation (sensors/depth_image_degradation.h) at the paper's training
+// setting, on one camera's 88 x 64 frame as the D435i forms it in the scene of terrain 0: copying
+// the lagged frame and degrading it, which SensorRig::policy_depth() does for both cameras at
+// every control step of a policy that reads them (86.8 us per camera on session 14's Zen 4 VM,
+// 8 % of BM_EnvStep/0/2's 2,202 us).
+void BM_DepthImageDegradation(benchmark::State& state) {
+  const Scene& s = scene_of(0);
+  SensorRigConfig config;
+  config.lidar = false;
+  SensorRig rig(config);
+  rig.reset(1, 0, 0);
+  for (int k = 0; k < 8; ++k) rig.on_substep(k * 0.005, (k + 1) * 0.005, *s.tile.embree, s.X_WB, s.X_W_lidar, s.X_W_front, s.X_W_rear);
+  const DepthImage raw = rig.depth(0);
+  DegradationStreams rng = make_depth_image_streams(1, 0, 0);
+  DepthImage image;
+  std::size_t valid = 0;
+  for (float z : raw.depth_m) valid += z > 0.0f;
+  for (auto _ : state) {
+    image = raw;
+    degrade_depth_image(config.degradation, false, static_cast<float>(config.d435i.min_depth_m()), kDepthMaxRange,
+                        &rng, &image);
+    benchmark::DoNotOptimize(image.depth_m.data());
+  }
+  state.counters["valid_pixels"] = static_cast<double>(valid);
+}
+BENCHMARK(BM_DepthImageDegradation)->Unit(benchmark::kMicrosecond);
+
 // One control step of a standing robot (4 physics substeps, PD, rewards, scans, termination):
 // mode -1 without sensors, else with the LiDAR, both cameras and the point pipeline in that
 // casting mode. The sensors' cost per control step is the difference to mode -1.
