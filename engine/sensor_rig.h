@@ -169,9 +169,7 @@ class SensorRig {
   // policy_depth()'s cache (formed on demand, see there)
   mutable std::array<DepthImage, 2> policy_depth_;
   mutable bool policy_depth_due_ = false;  // end_control_step() ran since they were last formed
-  mutable DegradationStreams depth_degrade_rng_{make_stream(0, 0, 0, StreamPurpose::kDepthImageNoise),
-                                        make_stream(0, 0, 0, StreamPurpose::kDepthImageDropout),
-                                        make_stream(0, 0, 0, StreamPurpose::kDepthImageOutliers)};
+  mutable DegradationStreams depth_degrade_rng_ = make_depth_image_streams(0, 0, 0);
   PointCloud fused_B_;
   std::size_t fused_kept_ = 0;  // fused_B_ before the outliers
   RayCounts counts_;
