@@ -193,6 +193,8 @@ Protocol read_protocol(const ConfigNode& root) {
 }
 
 std::vector<EpisodeSpec> plan_episodes(const Protocol& p) {
+  // before session 15 each condition's name went into its seeds, so conditions were not paired
+  static const std::uint64_t kPairedConditionHash = stable_hash(EvalCondition{}.name);
   std::vector<EpisodeSpec> plan;
   plan.reserve(p.methods.size() * p.episodes_per_method());
   for (const MethodSpec& m : p.methods) {
@@ -207,10 +209,15 @@ std::vector<EpisodeSpec> plan_episodes(const Protocol& p) {
                 EpisodeSpec s;
                 s.key = EpisodeKey{m.name, c.name, t, level, seed, env, rollout};
                 s.plan_index = plan.size();
-                // everything but the method: paired comparison across methods
+                // everything but the method and the condition: paired comparisons across
+                // methods and across conditions. An episode under point loss or a failed
+                // sensor starts where its nominal twin starts, with the same randomization and
+                // the same draws of every stream, so a condition's row differs from the
+                // nominal one by the condition alone (common random numbers). The name
+                // hashed is the default condition's, which keeps every nominal seed as it was.
                 std::uint64_t h = mix64(p.run_seed);
                 for (std::uint64_t part :
-                     {stable_hash(c.name), stable_hash(t), static_cast<std::uint64_t>(level),
+                     {kPairedConditionHash, stable_hash(t), static_cast<std::uint64_t>(level),
                       static_cast<std::uint64_t>(seed), static_cast<std::uint64_t>(env),
                       static_cast<std::uint64_t>(rollout)}) {
                   h = mix64(h ^ part);

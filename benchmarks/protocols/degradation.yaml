@@ -1,7 +1,9 @@
 # Test-time point loss with the training dropout operator, and whole-modality failures, on the
 # four exteroception-heavy terrains at the hardest level. The conditions reach UniPoint's points and
 # (since session 14) the depth CNN's images; height sampling's map is cast from the terrain, so
-# its rows differ only by each condition's own episode draws (docs/observation.md, "height_map").
+# its rows repeat its nominal row (docs/observation.md, "height_map"). Every condition of an
+# episode runs its nominal twin's seed (paired, since session 15): a row's difference from the
+# nominal one is the condition's doing, not other draws.
 name: degradation
 description: >
   Test-time point loss 0-25% (the training dropout operator) and modality failures on stairs,

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "core/config_yaml.h"
 #include "engine/env_config.h"
@@ -95,6 +96,61 @@ TEST(EnvEpisodeRunner, TheSensorsOffEnvConfigLeavesNothingToSee) {
       } else {
         EXPECT_GT(seen, 1000u) << network_kind_info(kind).name;
       }
+    }
+  }
+}
+
+// A degradation condition's episode is its nominal twin with the condition applied (the plan
+// pairs them, tests/benchmarks/protocol_test.cc): a blind policy, which reads no sensor, acts the
+// same under both, step for step, and a UniPoint network starts from the same observation but
+// sees fewer points with its cameras off. Before session 15 each condition drew its own starts.
+TEST(EnvEpisodeRunner, AConditionChangesOnlyWhatItDegrades) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_env_runner_paired";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  EvalCondition cameras_off;
+  cameras_off.name = "cameras_off";
+  cameras_off.degradation.camera_front_off = cameras_off.degradation.camera_rear_off = true;
+  cameras_off.degradation_set = true;
+  for (NetworkKind kind : {NetworkKind::kBlind, NetworkKind::kUniPoint}) {
+    NetworkConfig config;
+    config.kind = kind;
+    const auto ckpt = dir / (std::string(network_kind_info(kind).name) + ".ckpt");
+    NetworkPolicy(config, 3).save_checkpoint(ckpt, {});
+    Protocol p = one_flat_episode("ckpt:" + ckpt.string());
+    p.terrains = {"stairs"};  // something for the cameras to see
+    p.conditions.push_back(cameras_off);
+    const auto plan = plan_episodes(p);
+    ASSERT_EQ(plan.size(), 2u);
+    ASSERT_EQ(plan[1].key.condition, "cameras_off");
+    EnvEpisodeRunner runner(make_env_runner_shared(p, EnvConfig{}), 0);
+    std::vector<std::vector<float>> first_proprio(2);
+    std::vector<std::vector<double>> joint_path(2);  // every step's joint positions, rad
+    std::vector<std::size_t> first_tokens(2, 0);  // valid tokens of the first 10 steps
+    std::vector<EpisodeRecord> records;
+    for (std::size_t c = 0; c < 2; ++c) {
+      int steps = 0;
+      records.push_back(runner.run_observed(plan[c], [&](const EpisodeStepView& v) {
+        if (v.final) return;
+        if (steps == 0) first_proprio[c] = v.obs.proprio_history.data;
+        // the first frame comes with the first LiDAR sweep (no token at step 0)
+        if (steps++ < 10) {
+          for (float m : v.obs.token_mask.data) first_tokens[c] += m != 0.0f;
+        }
+        const Eigen::VectorXd& q = v.env.state().q;
+        joint_path[c].insert(joint_path[c].end(), q.data(), q.data() + q.size());
+      }));
+    }
+    const std::string name(network_kind_info(kind).name);
+    EXPECT_EQ(first_proprio[0], first_proprio[1]) << name << ": the twins must start alike";
+    if (kind == NetworkKind::kBlind) {
+      EXPECT_EQ(joint_path[0], joint_path[1]) << "a blind policy must not notice the cameras";
+      EXPECT_EQ(records[0].distance_m, records[1].distance_m);
+      EXPECT_EQ(records[0].duration_s, records[1].duration_s);
+    } else {
+      EXPECT_GT(first_tokens[0], first_tokens[1]) << "the cameras' points must be gone";
+      EXPECT_GT(first_tokens[1], 0u) << "the LiDAR still sees";
+      EXPECT_NE(joint_path[0], joint_path[1]) << "UniPoint must notice the cameras";
     }
   }
 }

@@ -153,6 +153,29 @@ TEST_F(HarnessTest, ResumeWithAnotherPolicyForAMethodIsRefused) {
   EXPECT_THROW(run(other, root_ / "a", 1, 0, 1, true), std::runtime_error);
 }
 
+// Conditions share their episodes' seeds (paired), so the plan's seeds alone no longer tell two
+// condition lists apart: a renamed condition, or one whose dropout changed, must be refused too.
+TEST_F(HarnessTest, ResumeWithAnotherConditionIsRefused) {
+  Protocol p = test_protocol("[blind]");
+  EvalCondition loss;
+  loss.name = "point_loss";
+  loss.degradation.dropout = 0.10f;
+  loss.degradation_set = true;
+  p.conditions.push_back(loss);
+  run(p, root_ / "a", 1);
+  EXPECT_EQ(run(p, root_ / "a", 1, 0, 1, true).ran, 0u) << "the same protocol must resume";
+
+  Protocol more_loss = p;
+  more_loss.conditions[1].degradation.dropout = 0.20f;
+  EXPECT_THROW(run(more_loss, root_ / "a", 1, 0, 1, true), std::runtime_error);
+  Protocol renamed = p;
+  renamed.conditions[1].name = "point_loss_10";
+  EXPECT_THROW(run(renamed, root_ / "a", 1, 0, 1, true), std::runtime_error);
+  Protocol camera_off = p;
+  camera_off.conditions[1].degradation.camera_rear_off = true;
+  EXPECT_THROW(run(camera_off, root_ / "a", 1, 0, 1, true), std::runtime_error);
+}
+
 TEST_F(HarnessTest, PolicyFaultsAndRunnerErrorsAreRecordedAndTheRunCompletes) {
   const Protocol p = test_protocol("[nan_plugin, throws, blind]");
   const auto r = run(p, root_ / "faults", 2);

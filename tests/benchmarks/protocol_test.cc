@@ -3,7 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
+#include <tuple>
 
 namespace unipoint {
 namespace {
@@ -48,6 +50,42 @@ TEST(Protocol, EpisodeSeedsPairMethodsAndDifferOtherwise) {
   // the run seed changes every episode
   const auto other = plan_episodes(small("run_seed: 1\n"));
   EXPECT_NE(other[0].episode_seed, plan[0].episode_seed);
+}
+
+// An episode under a degradation condition is its nominal twin's episode with the condition
+// applied: the same seed, so the same tile, start, randomization and stream draws. And the
+// nominal seeds are those a protocol without conditions gives (results/quick's stay valid).
+TEST(Protocol, ConditionsPairTheirEpisodesWithTheNominalOnes) {
+  const auto plain = plan_episodes(small());
+  const auto plan = plan_episodes(small(
+      "conditions: [{name: nominal}, {name: point_loss_10, degradation: {dropout: 0.1}},\n"
+      "             {name: cameras_off, degradation: {camera_front_off: true, camera_rear_off: true}}]\n"));
+  ASSERT_EQ(plan.size(), 3 * plain.size());
+  std::map<std::tuple<std::string, std::string, int, int, int, int>, std::set<std::string>> names;
+  std::map<std::tuple<std::string, std::string, int, int, int, int>, std::set<std::uint64_t>> seeds;
+  for (const auto& s : plan) {
+    const auto& k = s.key;
+    const auto twin = std::make_tuple(k.method, k.terrain, k.level, k.seed, k.env, k.rollout);
+    names[twin].insert(k.condition);
+    seeds[twin].insert(s.episode_seed);
+  }
+  ASSERT_EQ(names.size(), plain.size());
+  std::set<std::uint64_t> distinct;
+  for (const auto& [twin, conditions] : names) {
+    EXPECT_EQ(conditions.size(), 3u);
+    ASSERT_EQ(seeds[twin].size(), 1u) << "one episode's conditions must share its seed";
+    distinct.insert(*seeds[twin].begin());
+  }
+  EXPECT_EQ(distinct.size(), plain.size() / 2) << "distinct episodes must get distinct seeds";
+  // the nominal rows' seeds are those of the protocol without a conditions list
+  std::size_t nominal = 0;
+  for (const auto& s : plan) {
+    if (s.key.condition != "nominal") continue;
+    const auto& p = plain[nominal++];
+    EXPECT_EQ(s.key, p.key);
+    EXPECT_EQ(s.episode_seed, p.episode_seed);
+  }
+  EXPECT_EQ(nominal, plain.size());
 }
 
 TEST(Protocol, ShardsPartitionThePlan) {
