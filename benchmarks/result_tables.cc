@@ -5,15 +5,19 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
+#include "benchmarks/protocol.h"
 #include "benchmarks/realworld_table.h"
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 
 namespace unipoint {
 namespace {
+
+const std::string kNominalCondition = EvalCondition{}.name;
 
 // Outcome counts of a group of episodes.
 struct Tally {
@@ -123,15 +127,42 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
   std::map<Group, Tally> tally;
   std::map<Group, std::set<std::string>> terrains;
   std::vector<Group> order;
+  // an episode's nominal twin: same method and coordinates, condition "nominal" (the plan gives
+  // both the same seed, benchmarks/protocol.cc)
+  using Twin = std::tuple<std::string, std::string, int, int, int, int>;
+  const auto twin_of = [](const EpisodeKey& k) {
+    return Twin{k.method, k.terrain, k.level, k.seed, k.env, k.rollout};
+  };
+  std::map<Twin, EpisodeEnd> nominal;
   for (const auto& r : records) {
     if (!degradation_terrains().count(r.key.terrain)) continue;
     const Group g{r.key.method, r.key.condition};
     if (!tally.count(g)) order.push_back(g);
     tally[g].add(r);
     terrains[g].insert(r.key.terrain);
+    if (r.key.condition == kNominalCondition) nominal[twin_of(r.key)] = r.outcome;
+  }
+  // each condition's episodes against their nominal twins, both free of simulation faults
+  struct Paired {
+    std::size_t n = 0, lost = 0, gained = 0;
+  };
+  std::map<Group, Paired> paired;
+  for (const auto& r : records) {
+    if (!degradation_terrains().count(r.key.terrain) || r.key.condition == kNominalCondition) continue;
+    const auto twin = nominal.find(twin_of(r.key));
+    if (twin == nominal.end() || twin->second == EpisodeEnd::kSimFault ||
+        r.outcome == EpisodeEnd::kSimFault) {
+      continue;
+    }
+    Paired& p = paired[{r.key.method, r.key.condition}];
+    ++p.n;
+    const bool before = twin->second == EpisodeEnd::kSuccess, after = r.outcome == EpisodeEnd::kSuccess;
+    p.lost += before && !after;
+    p.gained += !before && after;
   }
   std::ostringstream out;
-  out << "method,condition,terrains,n,success_pct,ci95_low_pct,ci95_high_pct,paper_pct\n";
+  out << "method,condition,terrains,n,success_pct,ci95_low_pct,ci95_high_pct,paper_pct,"
+         "paired_n,lost_vs_nominal,gained_vs_nominal,mcnemar_p\n";
   const PaperReference& paper = paper_reference();
   for (const Group& g : order) {
     const RateEstimate e = tally[g].rate();
@@ -152,7 +183,15 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
       }
     }
     out << g.first << "," << g.second << "," << names << "," << e.n << "," << format_pct(e.rate) << ","
-        << format_pct(e.low) << "," << format_pct(e.high) << "," << paper_cell << "\n";
+        << format_pct(e.low) << "," << format_pct(e.high) << "," << paper_cell << ",";
+    const auto p = paired.find(g);
+    if (p != paired.end()) {
+      out << p->second.n << "," << p->second.lost << "," << p->second.gained << ","
+          << format_fixed(mcnemar_exact_p(p->second.lost, p->second.gained), 4);
+    } else {
+      out << ",,,";  // the nominal row, or a condition without nominal twins
+    }
+    out << "\n";
   }
   return out.str();
 }
@@ -162,7 +201,7 @@ std::string ablation_metrics_csv(const std::vector<EpisodeRecord>& records) {
   std::map<Group, Tally> tally;
   std::vector<Group> order;
   for (const auto& r : records) {
-    if (r.key.condition != "nominal") continue;
+    if (r.key.condition != kNominalCondition) continue;
     const Group g{r.key.method, r.key.terrain};
     if (!tally.count(g)) order.push_back(g);
     tally[g].add(r);

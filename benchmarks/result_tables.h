@@ -19,7 +19,9 @@ std::string sim_success_csv(const std::vector<EpisodeRecord>& records, int level
 // success_by_level.csv: one row per (method, condition, terrain, level).
 std::string success_by_level_csv(const std::vector<EpisodeRecord>& records);
 // degradation.csv: per (method, condition), pooled over stairs, beam, stones and barrier (the
-// paper's four exteroception-heavy terrains) where present.
+// paper's four exteroception-heavy terrains) where present; a condition's row also pairs its
+// episodes with their nominal twins (same method and coordinates, the same seed): successes lost
+// and gained and the exact McNemar p (success_stats.h). Pairs with a simulation fault are left out.
 std::string degradation_csv(const std::vector<EpisodeRecord>& records);
 // ablation_metrics.csv: per (method, terrain) the mean absolute velocity error and the
 // illegal-contact ratio, with the paper's quoted values beside.

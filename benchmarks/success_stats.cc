@@ -1,5 +1,6 @@
 #include "benchmarks/success_stats.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -25,6 +26,21 @@ RateEstimate wilson_interval(std::size_t successes, std::size_t n, double z) {
   e.low = std::max(0.0, centre - half);
   e.high = std::min(1.0, centre + half);
   return e;
+}
+
+double mcnemar_exact_p(std::size_t lost, std::size_t gained) {
+  const std::size_t n = lost + gained;
+  const std::size_t k = std::min(lost, gained);
+  // sum of C(n, i) / 2^n for i <= k, in logs: n reaches thousands in a full degradation sweep
+  double tail = 0.0;
+  for (std::size_t i = 0; i <= k; ++i) {
+    const double log_term = std::lgamma(static_cast<double>(n) + 1.0) -
+                            std::lgamma(static_cast<double>(i) + 1.0) -
+                            std::lgamma(static_cast<double>(n - i) + 1.0) -
+                            static_cast<double>(n) * std::log(2.0);
+    tail += std::exp(log_term);
+  }
+  return std::min(1.0, 2.0 * tail);
 }
 
 }  // namespace unipoint

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "benchmarks/episodes_csv.h"
+#include "benchmarks/number_format.h"
+#include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 
 namespace unipoint {
@@ -56,9 +58,45 @@ TEST(ResultTables, SuccessByLevelCountsEveryOutcome) {
 
 TEST(ResultTables, DegradationPoolsTheFourTerrainsWithPaperValue) {
   const auto table = lines(degradation_csv(hand_records()));
-  // unipoint under 25% loss: beam fall + stairs success = 1/2, paper 81
-  EXPECT_THAT(table, ::testing::Contains("unipoint,point_loss_25,beam+stairs,2,50.0,9.5,90.5,81.0"));
-  EXPECT_THAT(table, ::testing::Contains("unipoint,nominal,beam+stairs,3,100.0,43.9,100.0,"));
+  // unipoint under 25% loss: beam fall + stairs success = 1/2, paper 81. Paired: the beam fall's
+  // nominal twin (beam, level 9, env 0) succeeded, so 1 pair, 1 lost, p = 1; the stairs episode
+  // has no nominal twin (the nominal stairs episode is at level 0)
+  EXPECT_THAT(table, ::testing::Contains(
+                         "unipoint,point_loss_25,beam+stairs,2,50.0,9.5,90.5,81.0,1,1,0,1.0000"));
+  EXPECT_THAT(table, ::testing::Contains("unipoint,nominal,beam+stairs,3,100.0,43.9,100.0,,,,,"));
+}
+
+// A condition's episodes meet their nominal twins one by one: 12 twins, of which 8 lose a success
+// and 1 gains one; a simulation fault on either side drops the pair; another method's nominal
+// episodes are not twins.
+TEST(ResultTables, DegradationPairsEachConditionWithItsNominalTwins) {
+  std::vector<EpisodeRecord> records;
+  const auto add = [&](const std::string& method, const std::string& condition, int env,
+                       EpisodeEnd outcome) {
+    EpisodeRecord r;
+    r.key = EpisodeKey{method, condition, "stairs", 9, 0, env, 0};
+    r.outcome = outcome;
+    records.push_back(r);
+  };
+  for (int env = 0; env < 14; ++env) {
+    const bool nominal_success = env < 10;
+    add("unipoint", "nominal", env,
+        env == 13 ? EpisodeEnd::kSimFault : nominal_success ? EpisodeEnd::kSuccess : EpisodeEnd::kFall);
+    // under loss (the paper: 81 %): envs 0-7 fall, 8-9 succeed, 10 succeeds (a gain), 11 falls, 12 a sim fault
+    const EpisodeEnd lossy = env < 8 ? EpisodeEnd::kFall
+                             : env < 11 ? EpisodeEnd::kSuccess
+                             : env == 12 ? EpisodeEnd::kSimFault
+                                         : EpisodeEnd::kTimeout;
+    add("unipoint", "point_loss_25", env, lossy);
+    add("blind", "point_loss_25", env, EpisodeEnd::kFall);  // no nominal blind episodes
+  }
+  const auto table = lines(degradation_csv(records));
+  // pairs: envs 0-11 (12 has the condition's sim fault, 13 the nominal one)
+  const std::string p = format_fixed(mcnemar_exact_p(8, 1), 4);
+  EXPECT_EQ(p, "0.0391");  // 2 (1 + 9) / 512
+  EXPECT_THAT(table, ::testing::Contains(
+                         "unipoint,point_loss_25,stairs,13,23.1,8.2,50.3,81.0,12,8,1," + p));
+  EXPECT_THAT(table, ::testing::Contains("blind,point_loss_25,stairs,14,0.0,0.0,21.5,,,,,"));
 }
 
 TEST(ResultTables, AblationMetricsAverageTheEpisodes) {

@@ -25,5 +25,18 @@ TEST(SuccessStats, WilsonMatchesHandComputedValues) {
   EXPECT_THROW(wilson_interval(3, 2), std::invalid_argument);
 }
 
+TEST(SuccessStats, McNemarMatchesTheExactBinomialTail) {
+  // hand-computed: 2 * sum_{i <= min} C(n, i) / 2^n
+  EXPECT_NEAR(mcnemar_exact_p(0, 5), 2.0 / 32.0, 1e-12);
+  EXPECT_NEAR(mcnemar_exact_p(1, 9), 2.0 * 11.0 / 1024.0, 1e-12);
+  EXPECT_EQ(mcnemar_exact_p(9, 1), mcnemar_exact_p(1, 9)) << "two-sided: symmetric";
+  EXPECT_NEAR(mcnemar_exact_p(2, 8), 2.0 * 56.0 / 1024.0, 1e-12);
+  EXPECT_EQ(mcnemar_exact_p(3, 3), 1.0) << "clipped at 1";
+  EXPECT_EQ(mcnemar_exact_p(0, 0), 1.0) << "no discordant pair: no evidence";
+  // beyond doubles' reach for C(n, i) and 2^n (Python's exact math.comb gave these)
+  EXPECT_NEAR(mcnemar_exact_p(400, 500), 0.0009564441369189461, 1e-12);
+  EXPECT_NEAR(mcnemar_exact_p(1000, 1100), 0.030720707864242296, 1e-10);
+}
+
 }  // namespace
 }  // namespace unipoint
