@@ -45,11 +45,15 @@ EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
   env_.set_degradation(cond != shared_->conditions.end() && cond->second.degradation_set
                            ? cond->second.degradation
                            : shared_->env.sensors.degradation);
+  const PolicyInputs inputs = policy.inputs();
+  // a policy that reads no tokens (blind, height sampling, the depth CNN) does not pay for the
+  // LiDAR's sweep and the cloud; its episode is the same either way (engine/sensor_rig.h)
+  env_.set_sensor_points(shared_->points_for_every_policy ||
+                         (inputs.fields & field_bit(ObsField::kTokens)) != 0);
   env_.reset(tile, spec.episode_seed, Eigen::Vector3d(spec.command_vx_mps, 0.0, 0.0));
   const int env_id = 0;
   policy.reset(std::span<const int>(&env_id, 1));
 
-  const PolicyInputs inputs = policy.inputs();
   obs_.allocate(1, inputs.fields, inputs.num_tokens);
   EpisodeRecord rec;
   rec.key = k;
@@ -108,9 +112,11 @@ TerrainTile make_setting_terrain_tile(const ExactSetting& setting, std::uint64_t
 }
 
 std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& protocol,
-                                                              const EnvConfig& env) {
+                                                              const EnvConfig& env,
+                                                              bool points_for_every_policy) {
   auto shared = std::make_shared<EnvRunnerShared>();
   shared->env = env;
+  shared->points_for_every_policy = points_for_every_policy;
   shared->env.end_at_goal = true;
   shared->run_seed = protocol.run_seed;
   for (const EvalCondition& c : protocol.conditions) shared->conditions[c.name] = c;

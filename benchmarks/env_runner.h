@@ -23,6 +23,9 @@ struct EnvRunnerShared {
   std::uint64_t run_seed = 0;
   std::map<std::string, std::string> method_specs;  // method name -> policy spec
   std::map<std::string, EvalCondition> conditions;  // condition name -> its degradation
+  // The sensors make points (SensorRigConfig::points) in every episode, not only in those of a
+  // policy that reads tokens: for the render's point overlays.
+  bool points_for_every_policy = false;
 
   // The tile of an episode: an exact setting's (level -1) or the grid's (type, level).
   const TerrainTile& tile_for(const EpisodeKey& key) const;
@@ -66,8 +69,10 @@ class EnvEpisodeRunner : public EpisodeRunner {
 
 // Builds the shared part for a protocol: loads the robot, generates the grid (tiles seeded by
 // the protocol's run seed), and checks that every method's policy opens — so that a missing
-// checkpoint or an unknown method fails before any episode runs.
+// checkpoint or an unknown method fails before any episode runs. `points_for_every_policy`: see
+// EnvRunnerShared.
 std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& protocol,
-                                                              const EnvConfig& env);
+                                                              const EnvConfig& env,
+                                                              bool points_for_every_policy = false);
 
 }  // namespace unipoint

@@ -138,6 +138,11 @@ void Env::set_degradation(const DegradationConfig& d) {
   if (rig_) rig_->set_degradation(d);
 }
 
+void Env::set_sensor_points(bool on) {
+  config_.sensors.points = on;
+  if (rig_) rig_->set_points(on);
+}
+
 Env::~Env() {
   if (world_) {
     sim_.reset();
@@ -339,7 +344,7 @@ void Env::physics_substep() {
     if (occlusion_) {
       // only the views that cast in this substep are moved and committed
       occlusion_->update(state_.X_W_bodies);
-      if (config_.sensors.lidar) scenes.lidar = &occlusion_->scene(occlusion_view_[0]);
+      if (rig_->lidar_casts()) scenes.lidar = &occlusion_->scene(occlusion_view_[0]);
       if (rig_->camera_frame_due(t1)) {
         scenes.front = &occlusion_->scene(occlusion_view_[1]);
         scenes.rear = &occlusion_->scene(occlusion_view_[2]);

@@ -1,5 +1,7 @@
 #include "engine/sensor_rig.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -147,7 +149,7 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
                            const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_W_lidar,
                            const Eigen::Isometry3d& X_W_front, const Eigen::Isometry3d& X_W_rear) {
   const Eigen::Isometry3d X_BW = X_WB.inverse();
-  if (config_.lidar) {
+  if (lidar_casts()) {
     const double period = config_.jt128.frame_period_s();
     const double point_speed =
         config_.crop_aware_casting ? lidar_point_speed(X_BW * X_W_lidar, t1_s) : 0.0;
@@ -207,6 +209,10 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
         cast(Kind::kCamera, *camera_scenes[c], X_WB, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(),
              0.0f, &ranges_);
         DepthImage depth = form_depth_image(config_.d435i, camera_dirs_S_, ranges_, camera_rng_);
+        if (!config_.points) {
+          depth_frames_[static_cast<std::size_t>(c)].push(std::move(depth));
+          continue;
+        }
         // the image shows the robot where it is in view; its points are dropped
         const DepthImage* for_points = &depth;
         if (std::find(on_robot_.begin(), on_robot_.end(), 1) != on_robot_.end()) {
@@ -244,9 +250,12 @@ const std::vector<Point>* SensorRig::latest_frame_B(PointSource source) const {
 }
 
 void SensorRig::end_control_step(const BoxB& torso_B) {
+  policy_depth_due_ = true;
+  fused_B_.clear();
+  fused_kept_ = 0;
+  if (!config_.points) return;
   // fusion, degradation and voxelization in one pass over the frames: the same points, draws and
   // grid sums as fusing the whole cloud, then degrade_cloud() and push_frame() (StreamingDegrader)
-  fused_B_.clear();
   pipeline_.begin_frame();
   StreamingDegrader degrade(config_.degradation, config_.pipeline.crop_B, &degrade_rng_);
   const auto add = [&](const FrameLagBuffer& buf, int lag, bool on) {
@@ -270,7 +279,13 @@ void SensorRig::end_control_step(const BoxB& torso_B) {
   degrade.outliers(&fused_B_.points);
   for (std::size_t i = kept; i < fused_B_.points.size(); ++i) pipeline_.add_point_B(fused_B_.points[i].p);
   pipeline_.end_frame(sample_rng_);
-  policy_depth_due_ = true;
+}
+
+void SensorRig::write_tokens(float* tokens, float* mask) const {
+  if (!config_.points) {
+    throw std::logic_error("SensorRig: point tokens read from a rig that makes no points (points: off)");
+  }
+  pipeline_.write_tokens(tokens, mask);
 }
 
 const DepthImage& SensorRig::policy_depth(int camera) const {

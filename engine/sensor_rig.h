@@ -48,6 +48,12 @@ namespace unipoint {
 struct SensorRigConfig {
   bool lidar = true;
   bool cameras = true;
+  // Whether the rig makes points at all: the LiDAR's sweep, the cameras' point frames, fusion,
+  // degradation and tokens. Off for a policy that reads only depth images (the depth CNN), which
+  // otherwise paid for a cloud it never reads; the images, their streams and the physics are the
+  // same either way, so such a policy's episodes do not change. Set from the policy's inputs (the
+  // trainer, the benchmark's runner), not from YAML.
+  bool points = true;
   bool self_occlusion = false;      // rays stop on the robot's links and are dropped (see above)
   bool crop_aware_casting = true;   // cast only what can land in the crop box (see above)
   // crop-aware casting grows the region in reach of the crop box (degradation.reach_m(), 8 cm at
@@ -97,7 +103,8 @@ class SensorRig {
   // `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);
 
-  void write_tokens(float* tokens, float* mask) const { pipeline_.write_tokens(tokens, mask); }
+  // The tokens of the last end_control_step(); a logic error when config().points is off.
+  void write_tokens(float* tokens, float* mask) const;
   // The latest camera depth image as the camera formed it (m, 0 invalid), `camera` 0 front,
   // 1 rear; empty before the first.
   const DepthImage& depth(int camera) const;
@@ -111,8 +118,8 @@ class SensorRig {
   const DepthImage& policy_depth(int camera) const;
   // The episode's camera frame lag (frames), drawn at reset.
   int camera_lag() const { return camera_lag_; }
-  // The fused, degraded cloud of the last control step; its last last_outlier_count() points
-  // are the degradation's outliers.
+  // The fused, degraded cloud of the last control step (empty when config().points is off); its
+  // last last_outlier_count() points are the degradation's outliers.
   const PointCloud& last_fused_cloud_B() const { return fused_B_; }
   std::size_t last_outlier_count() const { return fused_B_.points.size() - fused_kept_; }
   // The newest completed frame of one sensor, in the base frame at that frame's end (nullptr
@@ -120,6 +127,10 @@ class SensorRig {
   const std::vector<Point>* latest_frame_B(PointSource source) const;
   const SensorRigConfig& config() const { return config_; }
   void set_degradation(const DegradationConfig& d) { config_.degradation = d; }
+  // config().points for the following episodes (call between episodes).
+  void set_points(bool on) { config_.points = on; }
+  // Whether the LiDAR casts (it feeds the points only).
+  bool lidar_casts() const { return config_.lidar && config_.points; }
   // Since reset: rays handed to Embree, rays of the patterns (what full casting would cast), and
   // rays that stopped on the robot (dropped), per sensor kind.
   struct RayCounts {

@@ -69,7 +69,7 @@ void run_render(const RenderArgs& a) {
   // videos show the whole cloud: full casting, which gives the policy the same tokens as the
   // crop-aware casting of evaluation (engine/sensor_rig.h), so the episode is the same
   env.sensors.crop_aware_casting = false;
-  const auto shared = make_env_runner_shared(p, env);
+  const auto shared = make_env_runner_shared(p, env, /*points_for_every_policy=*/env.simulate_sensors);
   EnvEpisodeRunner runner(shared, 0);
   const EpisodeSpec spec = plan_episodes(p).front();
   if (a.out.empty() && a.trajectory.empty()) {
