@@ -47,9 +47,11 @@ EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
                            : shared_->env.sensors.degradation);
   const PolicyInputs inputs = policy.inputs();
   // a policy that reads no tokens (blind, height sampling, the depth CNN) does not pay for the
-  // LiDAR's sweep and the cloud; its episode is the same either way (engine/sensor_rig.h)
-  env_.set_sensor_points(shared_->points_for_every_policy ||
-                         (inputs.fields & field_bit(ObsField::kTokens)) != 0);
+  // LiDAR's sweep and the cloud, nor one that reads no images for them; its episode is the same
+  // either way (engine/sensor_rig.h)
+  env_.set_sensor_outputs(shared_->points_for_every_policy ||
+                              (inputs.fields & field_bit(ObsField::kTokens)) != 0,
+                          (inputs.fields & field_bit(ObsField::kDepth)) != 0);
   env_.reset(tile, spec.episode_seed, Eigen::Vector3d(spec.command_vx_mps, 0.0, 0.0));
   const int env_id = 0;
   policy.reset(std::span<const int>(&env_id, 1));

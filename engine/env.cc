@@ -138,9 +138,10 @@ void Env::set_degradation(const DegradationConfig& d) {
   if (rig_) rig_->set_degradation(d);
 }
 
-void Env::set_sensor_points(bool on) {
-  config_.sensors.points = on;
-  if (rig_) rig_->set_points(on);
+void Env::set_sensor_outputs(bool points, bool images) {
+  config_.sensors.points = points;
+  config_.sensors.images = images;
+  if (rig_) rig_->set_outputs(points, images);
 }
 
 Env::~Env() {
@@ -336,7 +337,9 @@ void Env::physics_substep() {
         (state_.feet[f].X_WF.translation() - prev_sole_W_[f]) / config_.physics_dt_s;
     state_.feet[f].velocity_W = v;
   }
-  if (rig_) {
+  // a policy that reads neither points nor images (a blind one in a bench beside a perceptive
+  // method) moves no occlusion view and casts nothing
+  if (rig_ && (rig_->lidar_casts() || rig_->cameras_cast())) {
     const double t1 = static_cast<double>(substep_) * config_.physics_dt_s;
     const RobotModel& m = *robot_->model;
     // the robot's links where this substep left them, so the sensors see the robot in the way

@@ -84,9 +84,9 @@ class Env {
   const SensorRig* sensors() const { return rig_.get(); }
   // Test-time degradation for the following episodes (the benchmark's conditions).
   void set_degradation(const DegradationConfig& d);
-  // Whether the sensors make points for the following episodes (SensorRigConfig::points): off
-  // for a policy that reads no tokens.
-  void set_sensor_points(bool on);
+  // What the sensors make for the following episodes (SensorRigConfig::points, ::images): off
+  // for a policy that reads no tokens, no images.
+  void set_sensor_outputs(bool points, bool images);
 
  private:
   void physics_substep();

@@ -196,7 +196,7 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
       t = until;
     }
   }
-  if (config_.cameras) {
+  if (cameras_cast()) {
     // frames at k / rate; the substep that contains a capture instant takes it
     const double next = camera_frames_taken_ / config_.d435i.rate_hz;
     if (next < t1_s) {
@@ -289,6 +289,9 @@ void SensorRig::write_tokens(float* tokens, float* mask) const {
 }
 
 const DepthImage& SensorRig::policy_depth(int camera) const {
+  if (!config_.images) {
+    throw std::logic_error("SensorRig: depth images read from a rig that makes none (images: off)");
+  }
   if (policy_depth_due_) {
     form_policy_depth();
     policy_depth_due_ = false;

@@ -48,12 +48,15 @@ namespace unipoint {
 struct SensorRigConfig {
   bool lidar = true;
   bool cameras = true;
-  // Whether the rig makes points at all: the LiDAR's sweep, the cameras' point frames, fusion,
-  // degradation and tokens. Off for a policy that reads only depth images (the depth CNN), which
-  // otherwise paid for a cloud it never reads; the images, their streams and the physics are the
-  // same either way, so such a policy's episodes do not change. Set from the policy's inputs (the
-  // trainer, the benchmark's runner), not from YAML.
+  // What the rig makes. `points`: the LiDAR's sweep, the cameras' point frames, fusion,
+  // degradation and tokens. `images`: the depth images a policy reads. Off for a policy that
+  // does not read them (the depth CNN reads no points; blind and height sampling, in a bench
+  // beside a perceptive method, read neither), which otherwise paid for what it never reads; no
+  // stream and nothing of the physics depends on them, so its episodes do not change. The
+  // cameras cast when either is on. Set from the policy's inputs (the trainer, the benchmark's
+  // runner), not from YAML.
   bool points = true;
+  bool images = true;
   bool self_occlusion = false;      // rays stop on the robot's links and are dropped (see above)
   bool crop_aware_casting = true;   // cast only what can land in the crop box (see above)
   // crop-aware casting grows the region in reach of the crop box (degradation.reach_m(), 8 cm at
@@ -96,7 +99,7 @@ class SensorRig {
   // Whether on_substep(.., t1_s, ..) will take a camera frame (so the caller can skip preparing
   // the cameras' scenes otherwise).
   bool camera_frame_due(double t1_s) const {
-    return config_.cameras && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
+    return cameras_cast() && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
   }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
   // and pushes one frame of tokens; the depth images a policy reads are due (policy_depth()).
@@ -115,7 +118,7 @@ class SensorRig {
   // and ~11,000 draws cost 8 % of a training control step with sensors (perf_sensor,
   // BM_DepthImageDegradation), which a policy that reads no image should not pay. A policy that
   // reads them does so every step, so the draws come in the same order as if formed every step.
-  const DepthImage& policy_depth(int camera) const;
+  const DepthImage& policy_depth(int camera) const;  // a logic error when config().images is off
   // The episode's camera frame lag (frames), drawn at reset.
   int camera_lag() const { return camera_lag_; }
   // The fused, degraded cloud of the last control step (empty when config().points is off); its
@@ -127,10 +130,14 @@ class SensorRig {
   const std::vector<Point>* latest_frame_B(PointSource source) const;
   const SensorRigConfig& config() const { return config_; }
   void set_degradation(const DegradationConfig& d) { config_.degradation = d; }
-  // config().points for the following episodes (call between episodes).
-  void set_points(bool on) { config_.points = on; }
-  // Whether the LiDAR casts (it feeds the points only).
+  // config().points and config().images for the following episodes (call between episodes).
+  void set_outputs(bool points, bool images) {
+    config_.points = points;
+    config_.images = images;
+  }
+  // Whether the LiDAR casts (it feeds the points only), and the cameras (points or images).
   bool lidar_casts() const { return config_.lidar && config_.points; }
+  bool cameras_cast() const { return config_.cameras && (config_.points || config_.images); }
   // Since reset: rays handed to Embree, rays of the patterns (what full casting would cast), and
   // rays that stopped on the robot (dropped), per sensor kind.
   struct RayCounts {

@@ -68,8 +68,10 @@ void finalize_train_config(TrainConfig* c) {
   const ObsFieldMask f = network_kind_info(c->policy).actor_fields;
   c->env.simulate_sensors =
       (f & (field_bit(ObsField::kTokens) | field_bit(ObsField::kDepth))) != 0;
-  // the depth CNN reads images only: no LiDAR sweep, no cloud (engine/sensor_rig.h)
+  // the depth CNN reads images only: no LiDAR sweep, no cloud; UniPoint no images
+  // (engine/sensor_rig.h)
   c->env.sensors.points = (f & field_bit(ObsField::kTokens)) != 0;
+  c->env.sensors.images = (f & field_bit(ObsField::kDepth)) != 0;
 }
 
 TrainConfig read_train_config(const ConfigNode& node) {

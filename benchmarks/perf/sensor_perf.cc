@@ -5,7 +5,7 @@
 //   build/release/perf/perf_sensor --benchmark_format=json > results/perf/sensors.json
 // Cases: Jt128*/D435i* per terrain type 0..7 (terrains/terrain_types.h order); *Rig/mode:
 // 0 full casting, 1 crop-aware, 2 crop-aware + self-occlusion (the training setting);
-// BM_EnvStep also 3: mode 2 without points (the depth CNN's setting).
+// BM_EnvStep also 3: mode 2 without points (the depth CNN's setting), 4: without points or images.
 
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
@@ -244,15 +244,17 @@ BENCHMARK(BM_DepthImageDegradation)->Unit(benchmark::kMicrosecond);
 // One control step of a standing robot (4 physics substeps, PD, rewards, scans, termination):
 // mode -1 without sensors, else with the LiDAR, both cameras and the point pipeline in that
 // casting mode; mode 3 is mode 2 for a policy that reads only the images (the depth CNN: no
-// LiDAR sweep, no cloud, SensorRigConfig::points off). The sensors' cost per control step is
-// the difference to mode -1.
+// LiDAR sweep, no cloud, SensorRigConfig::points off), mode 4 for one that reads neither (a
+// blind policy in a bench beside a perceptive one). The sensors' cost per control step is the
+// difference to mode -1.
 void BM_EnvStep(benchmark::State& state) {
   const auto type = static_cast<TerrainType>(state.range(0));
   const int mode = static_cast<int>(state.range(1));
   EnvConfig cfg;
   cfg.simulate_sensors = mode >= 0;
   if (mode >= 0) cfg.sensors = rig_config(std::min(mode, 2), true, true);
-  cfg.sensors.points = mode != 3;
+  cfg.sensors.points = mode < 3;
+  cfg.sensors.images = mode != 4;
   Env env(robot(), cfg, 0, 0);
   const TerrainTile tile = scene_of(static_cast<int>(type)).tile;
   env.reset(tile, 0, Eigen::Vector3d::Zero());
@@ -283,7 +285,7 @@ void BM_EnvStep(benchmark::State& state) {
     state.counters["camera_rays_cast_per_step"] = static_cast<double>(camera_cast) / n;
   }
 }
-BENCHMARK(BM_EnvStep)->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {-1, 0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvStep)->ArgsProduct({benchmark::CreateDenseRange(0, 7, 1), {-1, 0, 1, 2, 3, 4}})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace unipoint

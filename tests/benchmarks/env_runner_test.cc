@@ -155,54 +155,67 @@ TEST(EnvEpisodeRunner, AConditionChangesOnlyWhatItDegrades) {
   }
 }
 
-// A policy that reads no tokens gets a rig that makes no points: no LiDAR sweep, no cloud. The
-// depth CNN's episode is the same as with the points made (the images, their draws and the
-// physics do not depend on them), step for step; and reading tokens from such a rig is refused.
-TEST(EnvEpisodeRunner, APolicyWithoutTokensRunsNoLidarAndActsTheSame) {
-  const auto dir = std::filesystem::temp_directory_path() / "unipoint_env_runner_points";
+// A policy gets a rig that makes only what it reads: the depth CNN no points (no LiDAR sweep, no
+// cloud), a blind policy in a bench with sensors nothing at all. Its episode is the same as with
+// everything made (no stream and nothing of the physics depends on them), step for step; and
+// reading what a rig does not make is refused.
+TEST(EnvEpisodeRunner, APolicyGetsOnlyTheSensorOutputsItReadsAndActsTheSame) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_env_runner_outputs";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  NetworkConfig config;
-  config.kind = NetworkKind::kDepthCnn;
-  const auto ckpt = dir / "cnn.ckpt";
-  NetworkPolicy(config, 3).save_checkpoint(ckpt, {});
-  Protocol p = one_flat_episode("ckpt:" + ckpt.string());
-  p.terrains = {"stairs"};
-  std::vector<std::vector<double>> joint_path(2);
-  std::vector<std::vector<float>> images(2);
-  std::vector<std::size_t> lidar_rays(2), camera_rays(2), cloud(2);
-  std::vector<EpisodeRecord> records;
-  for (int points : {0, 1}) {
-    EnvEpisodeRunner runner(make_env_runner_shared(p, EnvConfig{}, points == 1), 0);
-    records.push_back(runner.run_observed(plan_episodes(p).front(), [&](const EpisodeStepView& v) {
-      if (v.final) return;
-      const Eigen::VectorXd& q = v.env.state().q;
-      joint_path[points].insert(joint_path[points].end(), q.data(), q.data() + q.size());
-      images[points].insert(images[points].end(), v.obs.depth.data.begin(), v.obs.depth.data.end());
-      lidar_rays[points] = v.env.sensors()->ray_counts().lidar_cast;
-      camera_rays[points] = v.env.sensors()->ray_counts().camera_cast;
-      cloud[points] += v.env.sensors()->last_fused_cloud_B().points.size();
-    }));
+  EnvConfig with_sensors;
+  with_sensors.simulate_sensors = true;  // as in a bench beside a perceptive method
+  for (NetworkKind kind : {NetworkKind::kDepthCnn, NetworkKind::kBlind}) {
+    const std::string name(network_kind_info(kind).name);
+    NetworkConfig config;
+    config.kind = kind;
+    const auto ckpt = dir / (name + ".ckpt");
+    NetworkPolicy(config, 3).save_checkpoint(ckpt, {});
+    Protocol p = one_flat_episode("ckpt:" + ckpt.string());
+    p.terrains = {"stairs"};
+    std::vector<std::vector<double>> joint_path(2);
+    std::vector<std::vector<float>> images(2);
+    std::vector<std::size_t> lidar_rays(2), camera_rays(2), cloud(2);
+    std::vector<EpisodeRecord> records;
+    for (int every : {0, 1}) {  // 1: points for every policy, as `unipoint render` overlays ask
+      EnvEpisodeRunner runner(make_env_runner_shared(p, with_sensors, every == 1), 0);
+      records.push_back(runner.run_observed(plan_episodes(p).front(), [&](const EpisodeStepView& v) {
+        if (v.final) return;
+        const Eigen::VectorXd& q = v.env.state().q;
+        joint_path[every].insert(joint_path[every].end(), q.data(), q.data() + q.size());
+        images[every].insert(images[every].end(), v.obs.depth.data.begin(), v.obs.depth.data.end());
+        lidar_rays[every] = v.env.sensors()->ray_counts().lidar_cast;
+        camera_rays[every] = v.env.sensors()->ray_counts().camera_cast;
+        cloud[every] += v.env.sensors()->last_fused_cloud_B().points.size();
+      }));
+    }
+    ASSERT_GT(joint_path[0].size(), 10u * 31) << name;
+    EXPECT_EQ(joint_path[0], joint_path[1]) << name << ": the outputs must not change the episode";
+    EXPECT_EQ(images[0], images[1]) << name;
+    EXPECT_EQ(records[0].distance_m, records[1].distance_m) << name;
+    EXPECT_EQ(lidar_rays[0], 0u) << name << ": no LiDAR sweep for a policy without tokens";
+    EXPECT_GT(lidar_rays[1], 10000u) << name;
+    EXPECT_EQ(cloud[0], 0u) << name;
+    EXPECT_GT(cloud[1], 1000u) << name;
+    if (kind == NetworkKind::kDepthCnn) {
+      EXPECT_EQ(camera_rays[0], camera_rays[1]) << "the images are cast either way";
+      EXPECT_GT(images[0].size(), 0u);
+    } else {
+      EXPECT_EQ(camera_rays[0], 0u) << "a blind policy's cameras cast nothing";
+      EXPECT_GT(camera_rays[1], 10000u);
+    }
   }
-  ASSERT_GT(joint_path[0].size(), 10u * 31);
-  EXPECT_EQ(joint_path[0], joint_path[1]) << "the points must not change the CNN's episode";
-  EXPECT_EQ(images[0], images[1]);
-  EXPECT_EQ(records[0].distance_m, records[1].distance_m);
-  EXPECT_EQ(lidar_rays[0], 0u) << "no LiDAR sweep for a policy without tokens";
-  EXPECT_GT(lidar_rays[1], 10000u);
-  EXPECT_EQ(cloud[0], 0u);
-  EXPECT_GT(cloud[1], 1000u);
-  EXPECT_EQ(camera_rays[0], camera_rays[1]) << "the images are cast either way";
 
-  EnvConfig env;
-  env.simulate_sensors = true;
-  env.sensors.points = false;
-  const auto shared = make_env_runner_shared(p, env);
-  Env no_points(shared->robot, env, 0, 0);
-  no_points.reset(shared->grid->tile(TerrainType::kStairs, 0), 1);
-  Observation obs;
-  obs.allocate(1, field_bit(ObsField::kTokens), 400);
-  EXPECT_THROW(no_points.write_observation(field_bit(ObsField::kTokens), 0, &obs), std::logic_error);
+  EnvConfig env = with_sensors;
+  env.sensors.points = env.sensors.images = false;
+  const auto shared = make_env_runner_shared(one_flat_episode("blind"), env);
+  Env blind(shared->robot, env, 0, 0);
+  blind.reset(shared->grid->tile(TerrainType::kSlope, 0), 1);
+  for (ObsField f : {ObsField::kTokens, ObsField::kDepth}) {
+    Observation obs;
+    obs.allocate(1, field_bit(f), 400);
+    EXPECT_THROW(blind.write_observation(field_bit(f), 0, &obs), std::logic_error);
+  }
 }
 
 }  // namespace
