@@ -1,7 +1,7 @@
 # unipoint_benchmarks: protocols, the evaluation harness, episodes.csv, tables and reports.
 unipoint_library(unipoint_benchmarks
   SOURCES env_perf.cc env_runner.cc episode.cc episode_trajectory.cc episode_video.cc episodes_csv.cc
-          harness.cc
+          harness.cc paired_comparison.cc
           paper_reference.cc
           peers/mujoco_robot.cc protocol.cc report.cc result_tables.cc success_stats.cc
   PUBLIC_DEPS unipoint_core unipoint_engine unipoint_policies unipoint_render unipoint_sensors

@@ -1,0 +1,178 @@
+#include "benchmarks/paired_comparison.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+
+#include "benchmarks/number_format.h"
+#include "benchmarks/success_stats.h"
+#include "core/atomic_file.h"
+
+namespace unipoint {
+namespace {
+
+// The episode's place in the protocol without the method: the twins' common key.
+using TwinKey = std::tuple<std::string, std::string, int, int, int, int>;
+TwinKey twin_key(const EpisodeKey& k) {
+  return {k.condition, k.terrain, k.level, k.seed, k.env, k.rollout};
+}
+
+std::string method_of(const std::vector<EpisodeRecord>& records, std::string wanted, char side) {
+  std::set<std::string> methods;
+  for (const auto& r : records) methods.insert(r.key.method);
+  std::string names;
+  for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
+  if (wanted.empty()) {
+    if (methods.size() == 1) return *methods.begin();
+    throw std::runtime_error(std::string("compare: run ") + side + " holds " +
+                             (methods.empty() ? std::string("no episodes")
+                                              : "the methods " + names) +
+                             "; name one with --method-" + side);
+  }
+  if (!methods.count(wanted)) {
+    throw std::runtime_error(std::string("compare: run ") + side + " has no method '" + wanted +
+                             "' (it holds: " + names + ")");
+  }
+  return wanted;
+}
+
+// Sums of one group of pairs.
+struct Accumulator {
+  PairedComparison row;
+  double diff_sum = 0.0, diff_sq_sum = 0.0;
+
+  void add(const EpisodeRecord& a, const EpisodeRecord& b) {
+    PairedComparison& r = row;
+    ++r.pairs;
+    r.identical += a.outcome == b.outcome && a.distance_m == b.distance_m && a.duration_s == b.duration_s;
+    const bool sa = a.outcome == EpisodeEnd::kSuccess, sb = b.outcome == EpisodeEnd::kSuccess;
+    r.successes_a += sa;
+    r.successes_b += sb;
+    r.success_lost += sa && !sb;
+    r.success_gained += !sa && sb;
+    const bool fa = a.outcome == EpisodeEnd::kFall, fb = b.outcome == EpisodeEnd::kFall;
+    r.falls_a += fa;
+    r.falls_b += fb;
+    r.falls_added += !fa && fb;
+    r.falls_removed += fa && !fb;
+    r.distance_a_m += a.distance_m;
+    r.distance_b_m += b.distance_m;
+    const double d = b.distance_m - a.distance_m;
+    diff_sum += d;
+    diff_sq_sum += d * d;
+  }
+
+  PairedComparison finish() const {
+    PairedComparison r = row;
+    r.success_p = mcnemar_exact_p(r.success_lost, r.success_gained);
+    r.fall_p = mcnemar_exact_p(r.falls_added, r.falls_removed);
+    if (r.pairs == 0) return r;
+    const double n = static_cast<double>(r.pairs);
+    r.distance_a_m /= n;
+    r.distance_b_m /= n;
+    r.distance_diff_m = diff_sum / n;
+    if (r.pairs >= 2) {
+      const double var = std::max(0.0, (diff_sq_sum - n * r.distance_diff_m * r.distance_diff_m) / (n - 1.0));
+      r.distance_diff_se_m = std::sqrt(var / n);
+    }
+    return r;
+  }
+};
+
+nlohmann::json manifest_of(const std::filesystem::path& run) {
+  const std::filesystem::path dir =
+      std::filesystem::is_directory(run) ? run : run.parent_path();
+  const std::filesystem::path path = dir / "manifest.json";
+  if (!std::filesystem::exists(path)) return nullptr;
+  try {
+    return nlohmann::json::parse(read_file(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+PairedComparisonResult compare_episodes(const std::vector<EpisodeRecord>& a, std::string method_a,
+                                        const std::vector<EpisodeRecord>& b, std::string method_b) {
+  method_a = method_of(a, method_a, 'a');
+  method_b = method_of(b, method_b, 'b');
+  std::map<TwinKey, const EpisodeRecord*> twins_b;
+  for (const auto& r : b) {
+    if (r.key.method == method_b) twins_b[twin_key(r.key)] = &r;
+  }
+  PairedComparisonResult result;
+  std::vector<std::string> order;
+  std::map<std::string, Accumulator> by_terrain;
+  Accumulator all;
+  std::size_t paired_b = 0, in_b = twins_b.size();
+  for (const auto& r : a) {
+    if (r.key.method != method_a) continue;
+    const auto twin = twins_b.find(twin_key(r.key));
+    if (twin == twins_b.end()) {
+      ++result.unpaired_a;
+      continue;
+    }
+    ++paired_b;  // found, whether or not a fault drops the pair
+    if (r.outcome == EpisodeEnd::kSimFault || twin->second->outcome == EpisodeEnd::kSimFault) {
+      ++result.unpaired_a;
+      ++result.unpaired_b;
+      continue;
+    }
+    if (!by_terrain.count(r.key.terrain)) order.push_back(r.key.terrain);
+    by_terrain[r.key.terrain].add(r, *twin->second);
+    all.add(r, *twin->second);
+  }
+  result.unpaired_b += in_b - paired_b;
+  if (all.row.pairs == 0) {
+    throw std::runtime_error("compare: no episode of '" + method_a + "' has a twin in '" + method_b +
+                             "' (another protocol?)");
+  }
+  for (const auto& t : order) {
+    PairedComparison row = by_terrain[t].finish();
+    row.terrain = t;
+    result.rows.push_back(row);
+  }
+  PairedComparison total = all.finish();
+  total.terrain = "all";
+  result.rows.push_back(total);
+  return result;
+}
+
+std::string paired_comparison_csv(const PairedComparisonResult& result) {
+  std::ostringstream out;
+  out << "terrain,pairs,identical,successes_a,successes_b,success_lost,success_gained,success_mcnemar_p,"
+         "falls_a,falls_b,falls_added,falls_removed,fall_mcnemar_p,distance_a_m,distance_b_m,"
+         "distance_diff_m,distance_diff_se_m\n";
+  for (const PairedComparison& r : result.rows) {
+    out << r.terrain << "," << r.pairs << "," << r.identical << "," << r.successes_a << ","
+        << r.successes_b << "," << r.success_lost << "," << r.success_gained << ","
+        << format_fixed(r.success_p, 4) << "," << r.falls_a << "," << r.falls_b << ","
+        << r.falls_added << "," << r.falls_removed << "," << format_fixed(r.fall_p, 4) << ","
+        << format_fixed(r.distance_a_m, 3) << "," << format_fixed(r.distance_b_m, 3) << ","
+        << format_fixed(r.distance_diff_m, 3) << "," << format_fixed(r.distance_diff_se_m, 3) << "\n";
+  }
+  return out.str();
+}
+
+void check_runs_are_paired(const std::filesystem::path& run_a, const std::filesystem::path& run_b) {
+  const nlohmann::json ma = manifest_of(run_a), mb = manifest_of(run_b);
+  if (ma.is_null() || mb.is_null()) return;
+  for (const char* key : {"run_seed", "command_vx_mps", "training_seeds"}) {
+    const auto* va = ma.contains("protocol") && ma["protocol"].contains(key) ? &ma["protocol"][key] : nullptr;
+    const auto* vb = mb.contains("protocol") && mb["protocol"].contains(key) ? &mb["protocol"][key] : nullptr;
+    if (va && vb && *va != *vb) {
+      throw std::runtime_error("compare: the runs' episodes are not the same ones: protocol." +
+                               std::string(key) + " is " + va->dump() + " in " + run_a.string() +
+                               " and " + vb->dump() + " in " + run_b.string());
+    }
+  }
+}
+
+}  // namespace unipoint
