@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,42 @@ TEST(Networks, WrongObservationShapeIsAnErrorResultNamingTheField) {
   EXPECT_EQ(r.status, PolicyStatus::kError);
   EXPECT_NE(r.message.find("'tokens': expected [2, 400, 4], got [2, 300, 4]"), std::string::npos)
       << r.message;
+}
+
+// The rollout acts for all its environments in one batch and the bench for one at a time: an
+// environment's action must not depend on the others in its batch (no layer mixes samples).
+// Every kind's actions for a batch of 4 equal those of its two halves run apart.
+TEST(Networks, EveryKindActsOnEachSampleOfABatchAlone) {
+  for (const auto& kind : network_kinds()) {
+    NetworkConfig config;
+    config.kind = kind.kind;
+    NetworkPolicy policy(config, 3);
+    const int n = policy.inputs().num_tokens;
+    const Observation first = random_observation(2, n, n / 2, 21);
+    const Observation second = random_observation(2, n, n / 3, 22);
+    Observation both;
+    both.allocate(4, kAllObsFields, n);
+    for (int i = 0; i < kNumObsFields; ++i) {
+      const auto f = static_cast<ObsField>(i);
+      std::vector<float>& d = both.field(f).data;
+      const std::vector<float>& a = first.field(f).data;
+      const std::vector<float>& b = second.field(f).data;
+      ASSERT_EQ(d.size(), a.size() + b.size());
+      std::copy(a.begin(), a.end(), d.begin());
+      std::copy(b.begin(), b.end(), d.begin() + static_cast<std::ptrdiff_t>(a.size()));
+    }
+    std::vector<float> apart = mean_actions(policy, first);
+    const std::vector<float> rest = mean_actions(policy, second);
+    apart.insert(apart.end(), rest.begin(), rest.end());
+    const std::vector<float> together = mean_actions(policy, both);
+    ASSERT_EQ(together.size(), apart.size()) << kind.name;
+    float worst = 0.0f;
+    for (std::size_t k = 0; k < apart.size(); ++k) worst = std::max(worst, std::abs(together[k] - apart[k]));
+    EXPECT_LT(worst, 1e-5f) << kind.name;
+    EXPECT_NE(std::vector<float>(together.begin(), together.begin() + 23),
+              std::vector<float>(together.begin() + 46, together.begin() + 69))
+        << kind.name << ": the halves must differ for the test to mean anything";
+  }
 }
 
 TEST(Networks, MaskedTokensDoNotChangeTheOutput) {
