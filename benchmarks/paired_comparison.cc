@@ -153,8 +153,8 @@ std::string paired_comparison_csv(const PairedComparisonResult& result) {
   for (const PairedComparison& r : result.rows) {
     out << r.terrain << "," << r.pairs << "," << r.identical << "," << r.successes_a << ","
         << r.successes_b << "," << r.success_lost << "," << r.success_gained << ","
-        << format_fixed(r.success_p, 4) << "," << r.falls_a << "," << r.falls_b << ","
-        << r.falls_added << "," << r.falls_removed << "," << format_fixed(r.fall_p, 4) << ","
+        << format_p_value(r.success_p) << "," << r.falls_a << "," << r.falls_b << ","
+        << r.falls_added << "," << r.falls_removed << "," << format_p_value(r.fall_p) << ","
         << format_fixed(r.distance_a_m, 3) << "," << format_fixed(r.distance_b_m, 3) << ","
         << format_fixed(r.distance_diff_m, 3) << "," << format_fixed(r.distance_diff_se_m, 3) << "\n";
   }

@@ -187,7 +187,7 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
     const auto p = paired.find(g);
     if (p != paired.end()) {
       out << p->second.n << "," << p->second.lost << "," << p->second.gained << ","
-          << format_fixed(mcnemar_exact_p(p->second.lost, p->second.gained), 4);
+          << format_p_value(mcnemar_exact_p(p->second.lost, p->second.gained));
     } else {
       out << ",,,";  // the nominal row, or a condition without nominal twins
     }

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <functional>
 
+#include "benchmarks/number_format.h"
+#include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
 
 namespace unipoint {
@@ -95,6 +97,8 @@ TEST(PairedComparison, TenNewFallsInTenPairsAreSignificant) {
   EXPECT_EQ(all.falls_added, 10u);
   EXPECT_EQ(all.falls_removed, 0u);
   EXPECT_NEAR(all.fall_p, 2.0 / 1024.0, 1e-12);
+  EXPECT_EQ(format_p_value(all.fall_p), "0.0020");
+  EXPECT_EQ(format_p_value(mcnemar_exact_p(0, 40)), "1.8e-12") << "2 / 2^40, not 0.0000";
   EXPECT_DOUBLE_EQ(all.distance_diff_m, -2.0);
   EXPECT_EQ(all.distance_diff_se_m, 0.0);  // every difference the same
 }

@@ -113,7 +113,7 @@ TEST(Protocol, BadInputIsNamedBeforeAnythingRuns) {
 }
 
 TEST(Protocol, ShippedProtocolsLoad) {
-  for (const char* name : {"quick", "paper", "levels", "degradation", "ablation", "flat"}) {
+  for (const char* name : {"quick", "paper", "levels", "degradation", "ablation", "flat", "easy"}) {
     const Protocol p = load_protocol(name);
     EXPECT_EQ(p.name, name);
     EXPECT_FALSE(p.methods.empty());

@@ -92,7 +92,7 @@ TEST(ResultTables, DegradationPairsEachConditionWithItsNominalTwins) {
   }
   const auto table = lines(degradation_csv(records));
   // pairs: envs 0-11 (12 has the condition's sim fault, 13 the nominal one)
-  const std::string p = format_fixed(mcnemar_exact_p(8, 1), 4);
+  const std::string p = format_p_value(mcnemar_exact_p(8, 1));
   EXPECT_EQ(p, "0.0391");  // 2 (1 + 9) / 512
   EXPECT_THAT(table, ::testing::Contains(
                          "unipoint,point_loss_25,stairs,13,23.1,8.2,50.3,81.0,12,8,1," + p));
