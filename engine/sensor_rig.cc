@@ -1,10 +1,9 @@
 #include "engine/sensor_rig.h"
 
-#include <stdexcept>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "engine/observation.h"
 #include "sensors/fast_normal.h"

@@ -102,7 +102,8 @@ class SensorRig {
     return cameras_cast() && camera_frames_taken_ / config_.d435i.rate_hz < t1_s;
   }
   // At the end of a control step: fuses the latest completed frames (after their lag), degrades,
-  // and pushes one frame of tokens; the depth images a policy reads are due (policy_depth()).
+  // and pushes one frame of tokens (when config().points); the depth images a policy reads are
+  // due (policy_depth()).
   // `torso_B` is the robot's own box, dropped first.
   void end_control_step(const BoxB& torso_B);
 

@@ -93,7 +93,7 @@ TEST(PairedComparison, TenNewFallsInTenPairsAreSignificant) {
     a.push_back(record("m", "beam", env, env < 10 ? T : F, 3, 20));
     b.push_back(record("m", "beam", env, F, 1, 2));
   }
-  const PairedComparison& all = compare_episodes(a, "m", b, "m").rows.back();
+  const PairedComparison all = compare_episodes(a, "m", b, "m").rows.back();
   EXPECT_EQ(all.falls_added, 10u);
   EXPECT_EQ(all.falls_removed, 0u);
   EXPECT_NEAR(all.fall_p, 2.0 / 1024.0, 1e-12);
