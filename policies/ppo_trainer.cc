@@ -33,6 +33,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -62,6 +63,9 @@
 
 namespace unipoint {
 namespace {
+
+// fail_next_update_gradients_for_testing's count
+std::atomic<int> injected_update_failures{0};
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) {
@@ -628,10 +632,30 @@ class Trainer {
         add_scaled_gradients(g, piece_share, &grads[w]);
       }
     };
-    if (workers > 1) {
-      update_pool_->parallel_for(static_cast<std::size_t>(workers), work);
-    } else {
-      work(0);
+    // libtorch 1.13 once failed an internal assert inside a worker's autograd::grad (session 15,
+    // docs/training.md "Update workers"). Nothing is written before all parts are done, and the
+    // parts are a deterministic function of the weights and samples, so the minibatch is
+    // computed again: the same gradient as without the failure. A second failure in a row stops
+    // the run, which keeps its last checkpoint.
+    for (int attempt = 0;; ++attempt) {
+      try {
+        if (injected_update_failures.load() > 0 && injected_update_failures.fetch_sub(1) > 0) {
+          throw c10::Error({__func__, __FILE__, __LINE__}, "injected for a test");
+        }
+        if (workers > 1) {
+          update_pool_->parallel_for(static_cast<std::size_t>(workers), work);
+        } else {
+          work(0);
+        }
+        break;
+      } catch (const c10::Error& e) {
+        if (attempt >= 1) throw;
+        const std::string what = e.what();
+        std::cerr << "train: libtorch failed inside the update (" << what.substr(0, what.find('\n'))
+                  << "); computing the minibatch again\n";
+        for (auto& g : grads) g.clear();
+        for (auto& f : figures) f = LossFigures{};
+      }
     }
     LossFigures r;
     std::vector<torch::Tensor> sum;
@@ -1116,5 +1140,7 @@ TrainSummary run_training(const TrainConfig& config, const TrainOptions& options
     return std::make_unique<HumanoidRolloutEnv>(rank_config, c.seed);
   });
 }
+
+void fail_next_update_gradients_for_testing(int count) { injected_update_failures.store(count); }
 
 }  // namespace unipoint

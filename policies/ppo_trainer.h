@@ -77,4 +77,8 @@ using RolloutEnvFactory =
 TrainSummary run_training(const TrainConfig& config, const TrainOptions& options,
                           const RolloutEnvFactory& make_envs);
 
+// For tests of the update's recovery: the next `count` minibatch gradient computations fail
+// inside libtorch (a c10::Error, the type of its internal asserts), as one did in session 15.
+void fail_next_update_gradients_for_testing(int count);
+
 }  // namespace unipoint

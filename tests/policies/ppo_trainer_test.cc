@@ -232,6 +232,24 @@ TEST(PpoTrainer, UpdateWorkersComputeTheSameUpdateAndRepeatThemselves) {
   }
 }
 
+// A failure inside libtorch during the split update (one stopped a UniPoint run in session 15) is
+// met by computing the minibatch again, which gives the same weights as a run without it; a
+// second failure in a row stops the run.
+TEST(PpoTrainer, AFailureInsideTheUpdateIsComputedAgainToTheSameWeights) {
+  TrainConfig c = tiny(1, 1);
+  c.ppo.symmetry_loss_weight = 0.5;
+  c.update_workers = 2;
+  const auto clean = fresh_dir("fault_none"), recovered = fresh_dir("fault_once"),
+             stopped = fresh_dir("fault_twice");
+  train(c, clean, false);
+  fail_next_update_gradients_for_testing(1);
+  train(c, recovered, false);
+  expect_same_network(clean / "policy.ckpt", recovered / "policy.ckpt");
+  fail_next_update_gradients_for_testing(2);
+  EXPECT_THROW(train(c, stopped, false), std::exception);
+  fail_next_update_gradients_for_testing(0);
+}
+
 // update_chunk_samples cuts each worker's part into pieces (here minibatches of 16 samples: with
 // 2 workers and pieces of at most 5, 4 pieces of 4; with 1 worker and at most 3, 6 pieces of 2
 // or 3) whose gradients are summed by share: the same update up to the order of sums, repeated
