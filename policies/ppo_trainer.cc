@@ -612,6 +612,10 @@ class Trainer {
     std::vector<LossFigures> figures(static_cast<std::size_t>(workers));
     std::vector<double> share(static_cast<std::size_t>(workers));
     auto work = [&](std::size_t w) {
+      // a test's failure, thrown where libtorch's was: inside worker 0's part
+      if (w == 0 && injected_update_failures.load() > 0 && injected_update_failures.fetch_sub(1) > 0) {
+        throw c10::Error({__func__, __FILE__, __LINE__}, "injected for a test");
+      }
       const std::int64_t first_piece = pieces * static_cast<std::int64_t>(w) / workers;
       const std::int64_t end_piece = pieces * static_cast<std::int64_t>(w + 1) / workers;
       const std::int64_t begin = m * first_piece / pieces, end = m * end_piece / pieces;
@@ -639,9 +643,6 @@ class Trainer {
     // the run, which keeps its last checkpoint.
     for (int attempt = 0;; ++attempt) {
       try {
-        if (injected_update_failures.load() > 0 && injected_update_failures.fetch_sub(1) > 0) {
-          throw c10::Error({__func__, __FILE__, __LINE__}, "injected for a test");
-        }
         if (workers > 1) {
           update_pool_->parallel_for(static_cast<std::size_t>(workers), work);
         } else {
