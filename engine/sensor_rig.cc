@@ -11,6 +11,9 @@
 namespace unipoint {
 namespace {
 
+// the cameras in index order: 0 front, 1 rear (depth_frames_, policy_depth_, the poses)
+constexpr PointSource kCameraSources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};
+
 void move_to_base(const std::vector<Point>& points_S, const Eigen::Isometry3d& T_BS,
                   std::vector<Point>* points_B) {
   const Eigen::Isometry3f T = T_BS.cast<float>();
@@ -202,7 +205,6 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
       ++camera_frames_taken_;
       const Eigen::Isometry3d* poses[2] = {&X_W_front, &X_W_rear};
       FrameLagBuffer* buffers[2] = {&front_frames_, &rear_frames_};
-      const PointSource sources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};
       const RayScene* camera_scenes[2] = {scenes.front, scenes.rear};
       for (int c = 0; c < 2; ++c) {
         cast(Kind::kCamera, *camera_scenes[c], X_WB, *poses[c], camera_dirs_S_, 0, camera_dirs_S_.size(),
@@ -222,7 +224,7 @@ void SensorRig::on_substep(double t0_s, double t1_s, const SensorScenes& scenes,
           for_points = &robot_free_;
         }
         camera_points_S_.clear();
-        depth_image_to_points(config_.d435i, *for_points, static_cast<float>(t1_s), sources[c],
+        depth_image_to_points(config_.d435i, *for_points, static_cast<float>(t1_s), kCameraSources[c],
                               &camera_points_S_);
         std::vector<Point> frame_B = buffers[c]->take_spare();
         move_to_base(camera_points_S_, X_BW * *poses[c], &frame_B);
@@ -301,7 +303,6 @@ const DepthImage& SensorRig::policy_depth(int camera) const {
 void SensorRig::form_policy_depth() const {
   // the images a policy reads: as old as the camera points and degraded as they are (the failed
   // camera, dropout, noise and outliers of the same config), up to what the encoder reads
-  const PointSource sources[2] = {PointSource::kCameraFront, PointSource::kCameraRear};
   for (std::size_t c = 0; c < 2; ++c) {
     const DepthImage* frame = depth_frames_[c].get(camera_lag_);
     if (!frame) frame = depth_frames_[c].get(0);  // not enough history yet: the newest frame
@@ -311,7 +312,7 @@ void SensorRig::form_policy_depth() const {
       continue;
     }
     image = *frame;  // copy assignment keeps the storage of the last step's image
-    degrade_depth_image(config_.degradation, config_.degradation.source_off(sources[c]),
+    degrade_depth_image(config_.degradation, config_.degradation.source_off(kCameraSources[c]),
                         static_cast<float>(config_.d435i.min_depth_m()), kDepthMaxRange,
                         &depth_degrade_rng_, &image);
   }
