@@ -33,6 +33,17 @@ struct EpisodeKey {
   auto operator<=>(const EpisodeKey&) const = default;
 };
 
+// The key with the method, or the condition, left out: equal for an episode's twins across
+// methods (across conditions), which the plan gives the same seed (benchmarks/protocol.cc).
+inline EpisodeKey without_method(EpisodeKey k) {
+  k.method.clear();
+  return k;
+}
+inline EpisodeKey without_condition(EpisodeKey k) {
+  k.condition.clear();
+  return k;
+}
+
 // Everything a runner needs besides the key.
 struct EpisodeSpec {
   EpisodeKey key;

@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <tuple>
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/success_stats.h"
@@ -16,12 +15,6 @@
 
 namespace unipoint {
 namespace {
-
-// The episode's place in the protocol without the method: the twins' common key.
-using TwinKey = std::tuple<std::string, std::string, int, int, int, int>;
-TwinKey twin_key(const EpisodeKey& k) {
-  return {k.condition, k.terrain, k.level, k.seed, k.env, k.rollout};
-}
 
 std::string method_of(const std::vector<EpisodeRecord>& records, std::string wanted, char side) {
   std::set<std::string> methods;
@@ -103,9 +96,9 @@ PairedComparisonResult compare_episodes(const std::vector<EpisodeRecord>& a, std
                                         const std::vector<EpisodeRecord>& b, std::string method_b) {
   method_a = method_of(a, method_a, 'a');
   method_b = method_of(b, method_b, 'b');
-  std::map<TwinKey, const EpisodeRecord*> twins_b;
+  std::map<EpisodeKey, const EpisodeRecord*> twins_b;
   for (const auto& r : b) {
-    if (r.key.method == method_b) twins_b[twin_key(r.key)] = &r;
+    if (r.key.method == method_b) twins_b[without_method(r.key)] = &r;
   }
   PairedComparisonResult result;
   std::vector<std::string> order;
@@ -114,7 +107,7 @@ PairedComparisonResult compare_episodes(const std::vector<EpisodeRecord>& a, std
   std::size_t paired_b = 0, in_b = twins_b.size();
   for (const auto& r : a) {
     if (r.key.method != method_a) continue;
-    const auto twin = twins_b.find(twin_key(r.key));
+    const auto twin = twins_b.find(without_method(r.key));
     if (twin == twins_b.end()) {
       ++result.unpaired_a;
       continue;

@@ -5,7 +5,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-#include <tuple>
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/paper_reference.h"
@@ -127,20 +126,15 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
   std::map<Group, Tally> tally;
   std::map<Group, std::set<std::string>> terrains;
   std::vector<Group> order;
-  // an episode's nominal twin: same method and coordinates, condition "nominal" (the plan gives
-  // both the same seed, benchmarks/protocol.cc)
-  using Twin = std::tuple<std::string, std::string, int, int, int, int>;
-  const auto twin_of = [](const EpisodeKey& k) {
-    return Twin{k.method, k.terrain, k.level, k.seed, k.env, k.rollout};
-  };
-  std::map<Twin, EpisodeEnd> nominal;
+  // each episode's nominal twin: same method and coordinates, condition "nominal"
+  std::map<EpisodeKey, EpisodeEnd> nominal;
   for (const auto& r : records) {
     if (!degradation_terrains().count(r.key.terrain)) continue;
     const Group g{r.key.method, r.key.condition};
     if (!tally.count(g)) order.push_back(g);
     tally[g].add(r);
     terrains[g].insert(r.key.terrain);
-    if (r.key.condition == kNominalCondition) nominal[twin_of(r.key)] = r.outcome;
+    if (r.key.condition == kNominalCondition) nominal[without_condition(r.key)] = r.outcome;
   }
   // each condition's episodes against their nominal twins, both free of simulation faults
   struct Paired {
@@ -149,7 +143,7 @@ std::string degradation_csv(const std::vector<EpisodeRecord>& records) {
   std::map<Group, Paired> paired;
   for (const auto& r : records) {
     if (!degradation_terrains().count(r.key.terrain) || r.key.condition == kNominalCondition) continue;
-    const auto twin = nominal.find(twin_of(r.key));
+    const auto twin = nominal.find(without_condition(r.key));
     if (twin == nominal.end() || twin->second == EpisodeEnd::kSimFault ||
         r.outcome == EpisodeEnd::kSimFault) {
       continue;
