@@ -32,6 +32,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -542,9 +543,17 @@ class Trainer {
     torch::Tensor total;
     LossFigures figures;
   };
+  // The mirror loss is taken on the samples of idx at the positions `mirror.positions`, and its
+  // mean over them is multiplied by `mirror.factor` (mirror_part_of below).
+  struct MirrorPart {
+    torch::Tensor positions;  // [rows] into idx; undefined: every sample
+    std::int64_t rows = 0;
+    double factor = 1.0;
+  };
   PartLoss part_loss(const Rollout& ro, const torch::Tensor& idx, const torch::Tensor& advantages,
                      const torch::Tensor& returns,
-                     const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs) {
+                     const std::vector<std::pair<ObsField, torch::Tensor>>& mirrored_obs,
+                     const MirrorPart& mirror) {
     const PpoConfig& ppo = config_.ppo;
     nets::TorchObs o;
     o.batch = idx.numel();
@@ -565,13 +574,19 @@ class Trainer {
     const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
     PartLoss p;
     p.total = terms.total;
-    if (mirror_) {
+    if (mirror_ && mirror.rows > 0) {
       // the mirror loss: the action on the mirrored observation, mirrored back, should be the
       // action on the observation itself
+      const bool all = !mirror.positions.defined();
+      const torch::Tensor rows = all ? idx : idx.index_select(0, mirror.positions);
       nets::TorchObs mirrored;
-      mirrored.batch = o.batch;
-      for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, idx);
-      const torch::Tensor symmetry = (out.mean - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
+      mirrored.batch = mirror.rows;
+      for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, rows);
+      const torch::Tensor own = all ? out.mean : out.mean.index_select(0, mirror.positions);
+      torch::Tensor symmetry = (own - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
+      // a factor of exactly 1 (every sample mirrored) leaves the graph as it was before
+      // ppo.symmetry_sample_fraction existed, so such runs repeat theirs bit for bit
+      if (mirror.factor != 1.0) symmetry = symmetry * mirror.factor;
       p.total = p.total + ppo.symmetry_loss_weight * symmetry;
       p.figures.symmetry = symmetry.item<double>();
     }
@@ -595,8 +610,12 @@ class Trainer {
     // pieces of at most update_chunk_samples, at least one per worker
     const std::int64_t chunk = config_.update_chunk_samples > 0 ? config_.update_chunk_samples : m;
     const std::int64_t pieces = std::max<std::int64_t>(workers, (m + chunk - 1) / chunk);
+    // ppo.symmetry_sample_fraction: the mirror loss is the mean over k of the minibatch's samples
+    // at fixed, evenly spread positions (a random subset: the minibatch is a slice of a random
+    // permutation), however the minibatch is cut into pieces
+    const std::int64_t k = mirrored_samples(m);
     if (workers <= 1 && pieces == 1) {
-      PartLoss p = part_loss(ro, idx, advantages, returns, mirrored_obs);
+      PartLoss p = part_loss(ro, idx, advantages, returns, mirrored_obs, mirror_part_of(0, m, m, k));
       p.total.backward();
       return p.figures;
     }
@@ -622,7 +641,8 @@ class Trainer {
       share[w] = static_cast<double>(end - begin) / static_cast<double>(m);
       for (std::int64_t piece = first_piece; piece < end_piece; ++piece) {
         const std::int64_t b = m * piece / pieces, e = m * (piece + 1) / pieces;
-        PartLoss p = part_loss(ro, idx.slice(0, b, e), advantages, returns, mirrored_obs);
+        PartLoss p = part_loss(ro, idx.slice(0, b, e), advantages, returns, mirrored_obs,
+                               mirror_part_of(b, e, m, k));
         std::vector<torch::Tensor> g = torch::autograd::grad({p.total}, params, /*grad_outputs=*/{},
                                                              /*retain_graph=*/false, /*create_graph=*/false,
                                                              /*allow_unused=*/true);
@@ -667,6 +687,37 @@ class Trainer {
     for (std::size_t j = 0; j < params.size(); ++j)
       if (sum[j].defined()) params[j].mutable_grad() = sum[j];
     return r;
+  }
+
+  // How many of a minibatch of m samples the mirror loss is taken on: ceil(fraction * m), at
+  // least 1 (the 1e-9 keeps 0.3 * 10 from rounding up to 4).
+  std::int64_t mirrored_samples(std::int64_t m) const {
+    const double f = config_.ppo.symmetry_sample_fraction;
+    if (f >= 1.0) return m;
+    const auto k = static_cast<std::int64_t>(std::ceil(f * static_cast<double>(m) - 1e-9));
+    return std::clamp<std::int64_t>(k, 1, m);
+  }
+
+  // The piece [b, e) of a minibatch of m samples of which k are mirrored: position i is when
+  // floor((i + 1) k / m) > floor(i k / m), k positions spread evenly, so that every piece (and
+  // every update worker) mirrors its share. Returns the piece's mirrored positions (relative to
+  // b), and the factor on their mean that makes the minibatch's mirror loss (1/k) sum over the k
+  // once the piece's loss is weighted by its share (e - b) / m.
+  static MirrorPart mirror_part_of(std::int64_t b, std::int64_t e, std::int64_t m, std::int64_t k) {
+    MirrorPart part;
+    part.rows = (e * k) / m - (b * k) / m;
+    if (part.rows == 0) return part;
+    if (part.rows < e - b) {
+      std::vector<std::int64_t> at;
+      at.reserve(static_cast<std::size_t>(part.rows));
+      for (std::int64_t i = b; i < e; ++i)
+        if (((i + 1) * k) / m > (i * k) / m) at.push_back(i - b);
+      part.positions = torch::tensor(at, torch::kLong);
+    }
+    const double num = static_cast<double>(part.rows) * static_cast<double>(m);
+    const double den = static_cast<double>(e - b) * static_cast<double>(k);
+    part.factor = num == den ? 1.0 : num / den;
+    return part;
   }
 
   // *sum += weight * g, per parameter, for the parameters g has a gradient of (*sum is sized to

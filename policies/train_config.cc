@@ -34,6 +34,7 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   r.read("normalize_observations", &c.normalize_observations);
   r.read("normalized_clip", &c.normalized_clip);
   r.read("symmetry_loss_weight", &c.symmetry_loss_weight);
+  r.read("symmetry_sample_fraction", &c.symmetry_sample_fraction);
   r.finish();
   auto check = [&](bool ok, const char* key, const char* expected) {
     if (!ok) node.fail_key(key, expected);
@@ -47,6 +48,8 @@ PpoConfig read_ppo_config(const ConfigNode& node) {
   check(c.epochs >= 1, "epochs", "expected at least 1 epoch");
   check(c.normalized_clip > 0, "normalized_clip", "expected a clip > 0");
   check(c.symmetry_loss_weight >= 0, "symmetry_loss_weight", "expected a weight >= 0 (0: no symmetry loss)");
+  check(c.symmetry_sample_fraction > 0 && c.symmetry_sample_fraction <= 1, "symmetry_sample_fraction",
+        "expected a fraction in (0, 1] of each minibatch (1: every sample)");
   return c;
 }
 

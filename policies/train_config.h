@@ -47,6 +47,12 @@ struct PpoConfig {
   // engine/observation_mirror.h), pulling the gait toward left-right symmetry. It costs a second
   // actor forward and backward per minibatch.
   double symmetry_loss_weight = 0.0;
+  // Not in the paper either. The mirror loss is taken on this fraction of each minibatch
+  // (ceil(fraction * m) of its m samples at evenly spread positions, a random subset; of each
+  // rank's share under MPI): an unbiased estimate of the whole minibatch's loss for a fraction of
+  // the second forward and backward, which doubles UniPoint's update at 1. 1 = every sample, the
+  // update as it was before the key existed, bit for bit.
+  double symmetry_sample_fraction = 1.0;
 };
 
 struct TrainConfig {

@@ -24,6 +24,10 @@ ppo:
   learning_rate: 3.0e-5
   desired_kl: 0.01
   symmetry_loss_weight: 0.05  # deviation 12 (the paper: none)
+  # Since session 16: the mirror loss on a quarter of each minibatch (docs/training.md), the
+  # update 1.5x and UniPoint's iteration 1.3x faster. Runs begun before it keep their own copy
+  # of this file (config.yaml in the run folder); where one was switched, its card says when.
+  symmetry_sample_fraction: 0.25
 network:
   init_log_std: -1.2      # overridden by --action-std
   mean_head_init_scale: 0.01

@@ -130,6 +130,11 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(message("ppo:\n  schedule: cosine\n").find("fixed"), std::string::npos);
   EXPECT_NE(message("ppo:\n  symmetry_loss_weight: -1\n").find("ppo.symmetry_loss_weight"), std::string::npos);
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  symmetry_loss_weight: 2\n", "t")).ppo.symmetry_loss_weight, 2.0);
+  for (const char* bad : {"0", "1.5", "-0.25"})
+    EXPECT_NE(message(std::string("ppo:\n  symmetry_sample_fraction: ") + bad + "\n").find("ppo.symmetry_sample_fraction"),
+              std::string::npos) << bad;
+  EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  symmetry_sample_fraction: 0.25\n", "t")).ppo.symmetry_sample_fraction, 0.25);
+  EXPECT_EQ(default_train_config(NetworkKind::kBlind).ppo.symmetry_sample_fraction, 1.0);
   EXPECT_NE(message("network:\n  mean_head_init_scale: 2\n").find("network.mean_head_init_scale"),
             std::string::npos);
   EXPECT_EQ(read_train_config(ConfigNode::parse("ppo:\n  schedule: adaptive\nnum_envs: 3\n", "t")).num_envs, 3);
@@ -283,6 +288,55 @@ TEST(PpoTrainer, UpdateChunksComputeTheSameUpdateAndRepeatThemselves) {
       const double x = la.rows[0][la.column(col)], y = lb.rows[0][lb.column(col)];
       EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << name << " " << col;
     }
+  }
+}
+
+// ppo.symmetry_sample_fraction takes the mirror loss on ceil(f m) samples of each minibatch of m
+// at fixed positions, so it must be the same update however workers and chunks cut the
+// minibatch: here 16 samples, 0.3 of them: 5, at positions 3, 6, 9, 12, 15. With 2 workers and
+// pieces of at most 5 (4 pieces of 4) the pieces hold 1, 1, 1 and 2 of them; with 1 worker and
+// pieces of at most 3 (cut at 2, 5, 8, 10, 13) 0, 1, 1, 1, 1, 1. Each piece's mean is rescaled
+// so that the sum is the mean over the 5. Measured: outputs within 5.4e-7 (2 x 5) and 4.8e-7
+// (1 x 3) of the unchunked run; without the rescaling (factor 1 in every piece) 1.2e-3 and
+// 1.9e-3 away. The subsample also has to change the update at all: 2.9e-3 from the run that
+// mirrors all 16.
+TEST(PpoTrainer, AMirrorLossOnAFractionOfEachMinibatchIsTheSameUpdateHoweverItIsCut) {
+  TrainConfig c = tiny(1, 1);
+  c.ppo.symmetry_loss_weight = 10.0;  // large, so that the mirror loss dominates the update
+  const auto every = fresh_dir("fraction_every");
+  train(c, every, false);
+  c.ppo.symmetry_sample_fraction = 0.3;
+  const auto whole = fresh_dir("fraction_whole");
+  train(c, whole, false);
+  const std::vector<float> reference = outputs(whole / "policy.ckpt");
+  auto max_diff = [](const std::vector<float>& a, const std::vector<float>& b) {
+    double d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, static_cast<double>(std::abs(a[i] - b[i])));
+    return d;
+  };
+  const std::vector<float> all = outputs(every / "policy.ckpt");
+  ASSERT_EQ(all.size(), reference.size());
+  EXPECT_GT(max_diff(all, reference), 1e-3) << "mirroring 5 of 16 samples changed nothing";
+  const LogTable lw = read_training_log(whole / "log.csv");
+  for (const auto& [workers, chunk] : {std::pair{2, 5}, std::pair{1, 3}}) {
+    c.update_workers = workers;
+    c.update_chunk_samples = chunk;
+    const std::string name = "fraction_" + std::to_string(workers) + "x" + std::to_string(chunk);
+    const auto dir = fresh_dir(name), again = fresh_dir(name + "b");
+    train(c, dir, false);
+    train(c, again, false);
+    expect_same_network(dir / "policy.ckpt", again / "policy.ckpt");
+    const std::vector<float> out = outputs(dir / "policy.ckpt");
+    ASSERT_EQ(out.size(), reference.size());
+    double max_abs = 0;
+    for (float r : reference) max_abs = std::max(max_abs, static_cast<double>(std::abs(r)));
+    const double d = max_diff(out, reference);
+    std::cerr << name << ": max |a - b| " << d << " (against every sample mirrored " << max_diff(out, all) << ")\n";
+    EXPECT_LT(d, 1e-5 * std::max(1.0, max_abs)) << name << ": max |a - b| " << d;
+    const LogTable lb = read_training_log(dir / "log.csv");
+    const double x = lw.rows[0][lw.column("symmetry_loss")], y = lb.rows[0][lb.column("symmetry_loss")];
+    EXPECT_GT(x, 0.0);
+    EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << name;
   }
 }
 
