@@ -31,6 +31,8 @@ enum class StreamPurpose : std::uint64_t {
   kDepthImageNoise = 16,  // the depth-CNN images' degradation (sensors/depth_image_degradation.h)
   kDepthImageDropout = 17,
   kDepthImageOutliers = 18,
+  kHeightMapDropout = 19,  // the height map's degradation (sensors/height_map_degradation.h)
+  kHeightMapOutliers = 20,
   kGeneric = 99,
 };
 

@@ -13,6 +13,7 @@
 #include "engine/self_occlusion_scene.h"
 #include "engine/terrain_plane.h"
 #include "robots/physics_world.h"
+#include "sensors/height_map_degradation.h"
 #include "sensors/height_scan.h"
 
 namespace unipoint {
@@ -649,6 +650,16 @@ void Env::write_observation(ObsFieldMask fields, int row, Observation* obs) cons
       const double noise = config_.obs_noise.enabled
                                ? normal(rng, 0.0, config_.obs_noise.height_map_sigma_m) : 0.0;
       r[k] = relative(map_W[k]) + static_cast<float>(noise);
+    }
+    // the points' dropout and outliers (sensors/height_map_degradation.h): a lost sample reads
+    // as a missed ray, an outlier a height anywhere in the crop box's z range
+    const DegradationConfig& d = config_.sensors.degradation;
+    if (d.dropout > 0.0f || d.outlier_fraction > 0.0f) {
+      HeightMapStreams streams = HeightMapStreams::make(
+          run_seed_, static_cast<std::uint64_t>(env_index_), mix64(episode_) ^ static_cast<std::uint64_t>(substep_));
+      const BoxB& crop = config_.sensors.pipeline.crop_B;
+      degrade_height_map(d, static_cast<float>(-kScanDrop_m), crop.min_B.z(), crop.max_B.z(), &streams,
+                         r.data(), map_W.size());
     }
   }
   if (fields & field_bit(ObsField::kPrivileged)) {

@@ -1,7 +1,8 @@
 # Test-time point loss with the training dropout operator, and whole-modality failures, on the
-# four exteroception-heavy terrains at the hardest level. The conditions reach UniPoint's points and
-# (since session 14) the depth CNN's images; height sampling's map is cast from the terrain, so
-# its rows repeat its nominal row (docs/observation.md, "height_map"). Every condition of an
+# four exteroception-heavy terrains at the hardest level. The conditions reach UniPoint's points,
+# (since session 14) the depth CNN's images and (since session 16) height sampling's map, whose
+# samples take the same dropout and outliers; the map is cast from the terrain, so a failed LiDAR
+# or camera leaves it as it is (docs/observation.md, "height_map"). Every condition of an
 # episode runs its nominal twin's seed (paired, since session 15): a row's difference from the
 # nominal one is the condition's doing, not other draws.
 name: degradation

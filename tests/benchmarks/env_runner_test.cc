@@ -155,6 +155,59 @@ TEST(EnvEpisodeRunner, AConditionChangesOnlyWhatItDegrades) {
   }
 }
 
+// Height sampling's map takes a protocol's point loss (sensors/height_map_degradation.h) but
+// has no camera to lose: under 25 % loss its map loses ~6x the nominal 4 % of its samples and
+// the episode goes another way; with the cameras off it is its nominal twin step for step.
+TEST(EnvEpisodeRunner, HeightSamplingLosesSamplesUnderPointLossAndNothingWithTheCamerasOff) {
+  const auto dir = std::filesystem::temp_directory_path() / "unipoint_env_runner_height_loss";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  NetworkConfig config;
+  config.kind = NetworkKind::kHeightSampling;
+  const auto ckpt = dir / "height.ckpt";
+  NetworkPolicy(config, 3).save_checkpoint(ckpt, {});
+  Protocol p = one_flat_episode("ckpt:" + ckpt.string());
+  p.terrains = {"stairs"};
+  EvalCondition loss;
+  loss.name = "point_loss_25";
+  loss.degradation.dropout = 0.25f;
+  loss.degradation_set = true;
+  EvalCondition cameras_off;
+  cameras_off.name = "cameras_off";
+  cameras_off.degradation.camera_front_off = cameras_off.degradation.camera_rear_off = true;
+  cameras_off.degradation_set = true;
+  p.conditions.push_back(loss);
+  p.conditions.push_back(cameras_off);
+  const auto plan = plan_episodes(p);
+  ASSERT_EQ(plan.size(), 3u);
+  EnvEpisodeRunner runner(make_env_runner_shared(p, EnvConfig{}), 0);
+  std::vector<std::size_t> lost(3, 0), samples(3, 0);  // cells reading -4 m over the first 10 steps
+  std::vector<std::vector<double>> joint_path(3);
+  for (std::size_t c = 0; c < 3; ++c) {
+    int steps = 0;
+    runner.run_observed(plan[c], [&](const EpisodeStepView& v) {
+      if (v.final) return;
+      if (steps++ < 10) {
+        for (float h : v.obs.height_map.data) lost[c] += h == -4.0f;
+        samples[c] += v.obs.height_map.data.size();
+      }
+      const Eigen::VectorXd& q = v.env.state().q;
+      joint_path[c].insert(joint_path[c].end(), q.data(), q.data() + q.size());
+    });
+  }
+  std::cerr << "height map samples lost in 10 steps: nominal " << lost[0] << ", 25 % loss " << lost[1]
+            << ", cameras off " << lost[2] << " of " << samples[0] << "\n";
+  ASSERT_EQ(samples[0], 1870u);  // 10 maps of 17 x 11
+  // binomial(1870, 0.04): 75 +- 8; (1870, 0.25): 468 +- 19
+  EXPECT_GT(lost[0], 40u);
+  EXPECT_LT(lost[0], 115u);
+  EXPECT_GT(lost[1], 400u);
+  EXPECT_LT(lost[1], 540u);
+  EXPECT_EQ(lost[2], lost[0]);
+  EXPECT_NE(joint_path[1], joint_path[0]) << "the lost samples must reach the policy";
+  EXPECT_EQ(joint_path[2], joint_path[0]) << "a camera failure must not reach the map";
+}
+
 // A policy gets a rig that makes only what it reads: the depth CNN no points (no LiDAR sweep, no
 // cloud), a blind policy in a bench with sensors nothing at all. Its episode is the same as with
 // everything made (no stream and nothing of the physics depends on them), step for step; and

@@ -263,6 +263,62 @@ TEST(Env, SameSeedsSameTrajectoryBitwise) {
   EXPECT_EQ(oa.privileged.data, ob.privileged.data);
 }
 
+// The height map takes the points' dropout and outliers (sensors/height_map_degradation.h): each
+// cell of a degraded map is its clean value, the missed-ray value -4 m, or an outlier inside the
+// crop box's z range [-1.4, 0.2] m; the same step reads the same map twice, the next step other
+// draws; the physics never sees any of it. 187 cells at 30 % dropout: 56 +- 6 lost.
+TEST(Env, TheHeightMapLosesAndCorruptsSamplesAsTheDegradationSays) {
+  const TerrainTile tile = make_tile(TerrainType::kStairs, 3);
+  EnvConfig clean_cfg = quiet_config();
+  clean_cfg.sensors.degradation.dropout = 0.0f;
+  clean_cfg.sensors.degradation.outlier_fraction = 0.0f;
+  EnvConfig degraded_cfg = clean_cfg;
+  degraded_cfg.sensors.degradation.dropout = 0.3f;
+  degraded_cfg.sensors.degradation.outlier_fraction = 0.05f;
+  Env clean(robot(), clean_cfg, 3, 0), degraded(robot(), degraded_cfg, 3, 0);
+  clean.reset(tile, 4);
+  degraded.reset(tile, 4);
+  const ObsFieldMask mask = field_bit(ObsField::kHeightMap);
+  std::vector<float> previous_lost;
+  for (int step = 0; step < 3; ++step) {
+    clean.step(Eigen::VectorXd::Zero(kNumActions));
+    degraded.step(Eigen::VectorXd::Zero(kNumActions));
+    ASSERT_EQ(clean.state().q, degraded.state().q) << "the map's draws reached the physics";
+    Observation c, d, again;
+    c.allocate(1, mask);
+    d.allocate(1, mask);
+    again.allocate(1, mask);
+    clean.write_observation(mask, 0, &c);
+    degraded.write_observation(mask, 0, &d);
+    degraded.write_observation(mask, 0, &again);
+    EXPECT_EQ(d.height_map.data, again.height_map.data) << "step " << step;
+    int lost = 0, outliers = 0, kept = 0;
+    std::vector<float> lost_at(d.height_map.data.size(), 0.0f);
+    for (std::size_t k = 0; k < d.height_map.data.size(); ++k) {
+      const float v = d.height_map.data[k], truth = c.height_map.data[k];
+      if (v == truth) {
+        ++kept;
+      } else if (v == -4.0f) {
+        ++lost;
+        lost_at[k] = 1.0f;
+      } else {
+        ++outliers;
+        EXPECT_GE(v, -1.4f) << k;
+        EXPECT_LE(v, 0.2f) << k;
+      }
+    }
+    EXPECT_GE(lost, 30) << "step " << step;
+    EXPECT_LE(lost, 85) << "step " << step;
+    EXPECT_GE(outliers, 1) << "step " << step;
+    EXPECT_LE(outliers, 10) << "step " << step;  // round(0.05 x cells left) draws
+    EXPECT_GT(kept, 80) << "step " << step;
+    if (step > 0) {
+      EXPECT_NE(lost_at, previous_lost) << "the same cells lost in two steps";
+    }
+    previous_lost = lost_at;
+  }
+}
+
 TEST(Env, RandomizedDelayAndCommandComeFromTheEpisodeSeed) {
   const TerrainTile tile = make_tile(TerrainType::kSlope, 2);
   Env env(robot(), EnvConfig{}, 3, 0);

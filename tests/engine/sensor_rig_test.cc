@@ -144,6 +144,10 @@ TEST(SensorRig, ThinBarrierVisibleInTokensNotInTheHeightMap) {
   EnvConfig cfg;
   cfg.domain_randomization = false;
   cfg.obs_noise.enabled = false;
+  // the geometry alone: the map's outliers (uniform over the crop box's height) would read as
+  // raised cells too
+  cfg.sensors.degradation.dropout = 0.0f;
+  cfg.sensors.degradation.outlier_fraction = 0.0f;
   cfg.simulate_sensors = true;
   Env env(robot(), cfg, 1, 0);
   env.reset(tile, 0, Eigen::Vector3d::Zero());
