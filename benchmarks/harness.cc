@@ -73,16 +73,8 @@ std::string protocol_fingerprint(const Protocol& protocol) {
   for (const EvalCondition& c : protocol.conditions) {
     if (c.name == EvalCondition{}.name && !c.degradation_set) continue;
     for (char ch : c.name) h = mix64(h ^ static_cast<unsigned char>(ch));
-    const DegradationConfig& d = c.degradation;
     h = mix64(h ^ static_cast<std::uint64_t>(c.degradation_set));
-    for (double v : {double{d.noise_sigma_m}, double{d.dropout}, double{d.outlier_fraction},
-                     double{d.lidar_blocked_center_deg}, double{d.lidar_blocked_width_deg}}) {
-      h = mix64(h ^ static_cast<std::uint64_t>(std::llround(v * 1e9)));
-    }
-    for (int v : {d.max_frame_lag, int{d.lidar_off}, int{d.camera_front_off},
-                  int{d.camera_rear_off}}) {
-      h = mix64(h ^ static_cast<std::uint64_t>(v));
-    }
+    h = fold_degradation_fingerprint(h, c.degradation);
   }
   // an exact setting's values and direction (its name is already in the episode seeds)
   for (const ExactSetting& s : protocol.settings) {

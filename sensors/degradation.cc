@@ -46,6 +46,20 @@ DegradationConfig read_degradation_config(const ConfigNode& node) {
   return c;
 }
 
+std::uint64_t fold_degradation_fingerprint(std::uint64_t h, const DegradationConfig& d) {
+  // 5 floats, an int and 3 bools (padded): a new field must be folded in below (and read in
+  // read_degradation_config) before this size is updated
+  static_assert(sizeof(DegradationConfig) == 28, "a DegradationConfig field is missing from the fingerprint");
+  for (double v : {double{d.noise_sigma_m}, double{d.dropout}, double{d.outlier_fraction},
+                   double{d.lidar_blocked_center_deg}, double{d.lidar_blocked_width_deg}}) {
+    h = mix64(h ^ static_cast<std::uint64_t>(std::llround(v * 1e9)));
+  }
+  for (int v : {d.max_frame_lag, int{d.lidar_off}, int{d.camera_front_off}, int{d.camera_rear_off}}) {
+    h = mix64(h ^ static_cast<std::uint64_t>(v));
+  }
+  return h;
+}
+
 DegradationStreams DegradationStreams::make(std::uint64_t run_seed, std::uint64_t env,
                                             std::uint64_t episode) {
   return {make_stream(run_seed, env, episode, StreamPurpose::kPointNoise),

@@ -51,6 +51,11 @@ struct DegradationConfig {
 // Reads the keys above (same names); unknown keys and out-of-range values are errors.
 DegradationConfig read_degradation_config(const ConfigNode& node);
 
+// `h` folded with every field of `d` (mix64): what a benchmark's plan fingerprint takes of a
+// condition, so that a run resumed with changed degradation values is refused. Next to the
+// struct so that a new field is hashed where it is added (a static_assert on its size reminds).
+std::uint64_t fold_degradation_fingerprint(std::uint64_t h, const DegradationConfig& d);
+
 // The streams of one episode's degradation.
 struct DegradationStreams {
   RandomEngine noise, dropout, outliers;
