@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -255,22 +256,18 @@ TEST(PpoTrainer, AFailureInsideTheUpdateIsComputedAgainToTheSameWeights) {
   fail_next_update_gradients_for_testing(0);
 }
 
-// update_chunk_samples cuts each worker's part into pieces (here minibatches of 16 samples: with
-// 2 workers and pieces of at most 5, 4 pieces of 4; with 1 worker and at most 3, 6 pieces of 2
-// or 3) whose gradients are summed by share: the same update up to the order of sums, repeated
-// exactly. Measured: outputs within 3.0e-7 (2 x 5) and 6.0e-7 (1 x 3) of the unchunked run; with
-// the pieces' gradients summed unweighted, the 1 x 3 run is 0.41 apart (the 2 x 5 one is not:
-// its pieces are equal, and Adam and the norm clip ignore a gradient's overall scale).
-TEST(PpoTrainer, UpdateChunksComputeTheSameUpdateAndRepeatThemselves) {
-  TrainConfig c = tiny(1, 1);
-  c.ppo.symmetry_loss_weight = 0.5;
-  const auto whole = fresh_dir("chunks_none");
-  train(c, whole, false);
+// Trains `c` cut into 2 workers with pieces of at most 5 samples and into 1 worker with pieces
+// of at most 3, each twice: every cut run repeats itself bit for bit and stays within 1e-5 of the
+// uncut run in `whole` (same config otherwise), in its outputs and its logged `columns`.
+void expect_every_cut_computes_the_same_update(TrainConfig c, const std::filesystem::path& whole,
+                                               const std::string& prefix,
+                                               std::initializer_list<const char*> columns) {
   const std::vector<float> reference = outputs(whole / "policy.ckpt");
+  const LogTable la = read_training_log(whole / "log.csv");
   for (const auto& [workers, chunk] : {std::pair{2, 5}, std::pair{1, 3}}) {
     c.update_workers = workers;
     c.update_chunk_samples = chunk;
-    const std::string name = "chunks_" + std::to_string(workers) + "x" + std::to_string(chunk);
+    const std::string name = prefix + std::to_string(workers) + "x" + std::to_string(chunk);
     const auto dir = fresh_dir(name), again = fresh_dir(name + "b");
     train(c, dir, false);
     train(c, again, false);
@@ -282,13 +279,29 @@ TEST(PpoTrainer, UpdateChunksComputeTheSameUpdateAndRepeatThemselves) {
       max_diff = std::max(max_diff, static_cast<double>(std::abs(out[i] - reference[i])));
       max_abs = std::max(max_abs, static_cast<double>(std::abs(reference[i])));
     }
+    std::cerr << name << ": max |a - b| " << max_diff << "\n";
     EXPECT_LT(max_diff, 1e-5 * std::max(1.0, max_abs)) << name << ": max |a - b| " << max_diff;
-    const LogTable la = read_training_log(whole / "log.csv"), lb = read_training_log(dir / "log.csv");
-    for (const char* col : {"surrogate_loss", "value_loss", "entropy", "approx_kl", "symmetry_loss"}) {
+    const LogTable lb = read_training_log(dir / "log.csv");
+    for (const char* col : columns) {
       const double x = la.rows[0][la.column(col)], y = lb.rows[0][lb.column(col)];
       EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << name << " " << col;
     }
   }
+}
+
+// update_chunk_samples cuts each worker's part into pieces (here minibatches of 16 samples: with
+// 2 workers and pieces of at most 5, 4 pieces of 4; with 1 worker and at most 3, 6 pieces of 2
+// or 3) whose gradients are summed by share: the same update up to the order of sums, repeated
+// exactly. Measured: outputs within 3.0e-7 (2 x 5) and 6.0e-7 (1 x 3) of the unchunked run; with
+// the pieces' gradients summed unweighted, the 1 x 3 run is 0.41 apart (the 2 x 5 one is not:
+// its pieces are equal, and Adam and the norm clip ignore a gradient's overall scale).
+TEST(PpoTrainer, UpdateChunksComputeTheSameUpdateAndRepeatThemselves) {
+  TrainConfig c = tiny(1, 1);
+  c.ppo.symmetry_loss_weight = 0.5;
+  const auto whole = fresh_dir("chunks_none");
+  train(c, whole, false);
+  expect_every_cut_computes_the_same_update(
+      c, whole, "chunks_", {"surrogate_loss", "value_loss", "entropy", "approx_kl", "symmetry_loss"});
 }
 
 // ppo.symmetry_sample_fraction takes the mirror loss on ceil(f m) samples of each minibatch of m
@@ -308,36 +321,14 @@ TEST(PpoTrainer, AMirrorLossOnAFractionOfEachMinibatchIsTheSameUpdateHoweverItIs
   c.ppo.symmetry_sample_fraction = 0.3;
   const auto whole = fresh_dir("fraction_whole");
   train(c, whole, false);
-  const std::vector<float> reference = outputs(whole / "policy.ckpt");
-  auto max_diff = [](const std::vector<float>& a, const std::vector<float>& b) {
-    double d = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, static_cast<double>(std::abs(a[i] - b[i])));
-    return d;
-  };
-  const std::vector<float> all = outputs(every / "policy.ckpt");
-  ASSERT_EQ(all.size(), reference.size());
-  EXPECT_GT(max_diff(all, reference), 1e-3) << "mirroring 5 of 16 samples changed nothing";
-  const LogTable lw = read_training_log(whole / "log.csv");
-  for (const auto& [workers, chunk] : {std::pair{2, 5}, std::pair{1, 3}}) {
-    c.update_workers = workers;
-    c.update_chunk_samples = chunk;
-    const std::string name = "fraction_" + std::to_string(workers) + "x" + std::to_string(chunk);
-    const auto dir = fresh_dir(name), again = fresh_dir(name + "b");
-    train(c, dir, false);
-    train(c, again, false);
-    expect_same_network(dir / "policy.ckpt", again / "policy.ckpt");
-    const std::vector<float> out = outputs(dir / "policy.ckpt");
-    ASSERT_EQ(out.size(), reference.size());
-    double max_abs = 0;
-    for (float r : reference) max_abs = std::max(max_abs, static_cast<double>(std::abs(r)));
-    const double d = max_diff(out, reference);
-    std::cerr << name << ": max |a - b| " << d << " (against every sample mirrored " << max_diff(out, all) << ")\n";
-    EXPECT_LT(d, 1e-5 * std::max(1.0, max_abs)) << name << ": max |a - b| " << d;
-    const LogTable lb = read_training_log(dir / "log.csv");
-    const double x = lw.rows[0][lw.column("symmetry_loss")], y = lb.rows[0][lb.column("symmetry_loss")];
-    EXPECT_GT(x, 0.0);
-    EXPECT_NEAR(x, y, 1e-4 * std::max(1.0, std::abs(x))) << name;
-  }
+  const std::vector<float> all = outputs(every / "policy.ckpt"), part = outputs(whole / "policy.ckpt");
+  ASSERT_EQ(all.size(), part.size());
+  double changed = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) changed = std::max(changed, static_cast<double>(std::abs(all[i] - part[i])));
+  EXPECT_GT(changed, 1e-3) << "mirroring 5 of 16 samples changed nothing";
+  const LogTable log = read_training_log(whole / "log.csv");
+  EXPECT_GT(log.rows[0][log.column("symmetry_loss")], 0.0);
+  expect_every_cut_computes_the_same_update(c, whole, "fraction_", {"symmetry_loss", "surrogate_loss"});
 }
 
 TEST(PpoTrainer, ResumeErrorsSayWhatIsWrong) {
