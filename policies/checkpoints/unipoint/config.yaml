@@ -24,6 +24,9 @@ ppo:
   learning_rate: 3.0e-5
   desired_kl: 0.01
   symmetry_loss_weight: 0.05  # deviation 12 (the paper: none)
+  # Added in session 16 from iteration 153 on (iterations 0-152 mirrored every sample): the
+  # mirror loss on a quarter of each minibatch (policies/configs/perceptive_upright.yaml).
+  symmetry_sample_fraction: 0.25
 network:
   init_log_std: -1.2      # overridden by --action-std
   mean_head_init_scale: 0.01
