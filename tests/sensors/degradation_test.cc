@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -297,6 +298,34 @@ void check_standard_normal(const std::function<double()>& draw, const char* what
   }
   // 31 degrees of freedom: the 99.9th percentile is 61
   EXPECT_LT(chi2, 61.0) << what;
+}
+
+// A benchmark refuses to resume a run whose conditions changed by comparing fingerprints: each
+// field of a condition's DegradationConfig must move it, alone.
+TEST(Degradation, EveryFieldEntersTheFingerprint) {
+  const DegradationConfig base;
+  const std::uint64_t h = fold_degradation_fingerprint(7, base);
+  EXPECT_EQ(h, fold_degradation_fingerprint(7, base));
+  EXPECT_NE(h, fold_degradation_fingerprint(8, base));
+  const std::vector<std::pair<const char*, std::function<void(DegradationConfig&)>>> changes = {
+      {"noise_sigma_m", [](DegradationConfig& d) { d.noise_sigma_m = 0.03f; }},
+      {"dropout", [](DegradationConfig& d) { d.dropout = 0.05f; }},
+      {"outlier_fraction", [](DegradationConfig& d) { d.outlier_fraction = 0.05f; }},
+      {"max_frame_lag", [](DegradationConfig& d) { d.max_frame_lag = 2; }},
+      {"lidar_off", [](DegradationConfig& d) { d.lidar_off = true; }},
+      {"camera_front_off", [](DegradationConfig& d) { d.camera_front_off = true; }},
+      {"camera_rear_off", [](DegradationConfig& d) { d.camera_rear_off = true; }},
+      {"lidar_blocked_center_deg", [](DegradationConfig& d) { d.lidar_blocked_center_deg = 90.0f; }},
+      {"lidar_blocked_width_deg", [](DegradationConfig& d) { d.lidar_blocked_width_deg = 30.0f; }},
+  };
+  std::vector<std::uint64_t> seen{h};
+  for (const auto& [name, change] : changes) {
+    DegradationConfig d = base;
+    change(d);
+    const std::uint64_t g = fold_degradation_fingerprint(7, d);
+    for (std::uint64_t other : seen) EXPECT_NE(g, other) << name;
+    seen.push_back(g);
+  }
 }
 
 TEST(FastNormal, ZigguratDrawsAreStandardNormal) {
