@@ -546,8 +546,7 @@ class Trainer {
   // The mirror loss is taken on the samples of idx at the positions `mirror.positions`, and its
   // mean over them is multiplied by `mirror.factor` (mirror_part_of below).
   struct MirrorPart {
-    torch::Tensor positions;  // [rows] into idx; undefined: every sample
-    std::int64_t rows = 0;
+    torch::Tensor positions;  // into idx; undefined: every sample; empty: none
     double factor = 1.0;
   };
   PartLoss part_loss(const Rollout& ro, const torch::Tensor& idx, const torch::Tensor& advantages,
@@ -574,13 +573,13 @@ class Trainer {
     const PpoLossTerms terms = ppo_loss_terms(batch, ppo);
     PartLoss p;
     p.total = terms.total;
-    if (mirror_ && mirror.rows > 0) {
+    const bool all = !mirror.positions.defined();
+    if (mirror_ && (all || mirror.positions.numel() > 0)) {
       // the mirror loss: the action on the mirrored observation, mirrored back, should be the
       // action on the observation itself
-      const bool all = !mirror.positions.defined();
       const torch::Tensor rows = all ? idx : idx.index_select(0, mirror.positions);
       nets::TorchObs mirrored;
-      mirrored.batch = mirror.rows;
+      mirrored.batch = rows.numel();
       for (const auto& [f, t] : mirrored_obs) field_of(mirrored, f) = t.index_select(0, rows);
       const torch::Tensor own = all ? out.mean : out.mean.index_select(0, mirror.positions);
       torch::Tensor symmetry = (own - mirror_->action(net_->actor(mirrored).mean)).pow(2).mean();
@@ -705,16 +704,16 @@ class Trainer {
   // once the piece's loss is weighted by its share (e - b) / m.
   static MirrorPart mirror_part_of(std::int64_t b, std::int64_t e, std::int64_t m, std::int64_t k) {
     MirrorPart part;
-    part.rows = (e * k) / m - (b * k) / m;
-    if (part.rows == 0) return part;
-    if (part.rows < e - b) {
+    const std::int64_t rows = (e * k) / m - (b * k) / m;
+    if (rows < e - b) {
       std::vector<std::int64_t> at;
-      at.reserve(static_cast<std::size_t>(part.rows));
+      at.reserve(static_cast<std::size_t>(rows));
       for (std::int64_t i = b; i < e; ++i)
         if (((i + 1) * k) / m > (i * k) / m) at.push_back(i - b);
       part.positions = torch::tensor(at, torch::kLong);
     }
-    const double num = static_cast<double>(part.rows) * static_cast<double>(m);
+    if (rows == 0) return part;
+    const double num = static_cast<double>(rows) * static_cast<double>(m);
     const double den = static_cast<double>(e - b) * static_cast<double>(k);
     part.factor = num == den ? 1.0 : num / den;
     return part;
