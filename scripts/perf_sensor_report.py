@@ -8,6 +8,7 @@
 
 CPU time per iteration throughout (Google Benchmark's cpu_time, microseconds). The second
 argument is a sentence about the machine's state during the run; it goes into the header.
+The commentary under the tables in sensors.md is written by hand after each run.
 """
 import json
 import sys
@@ -79,20 +80,29 @@ def main():
         w("")
         w("Self-occlusion view update (move the robot's instances, commit the top level): "
           + ", ".join(f"{cpu_us(b):.0f} µs" for b in occl) + " per view.")
+    degr = get("BM_DepthImageDegradation")
+    w("")
+    w("Depth-image degradation at the training setting (copy one camera's lagged 88 x 64 frame and")
+    w(f"degrade it, `sensors/depth_image_degradation.h`; {degr['valid_pixels']:,.0f} valid pixels): "
+      f"{cpu_us(degr):.1f} µs per camera, twice per control step for a policy that reads the images.")
     w("")
     w("## Control step (4 physics substeps, PD, rewards, scans, termination; DR on)")
     w("")
     w("Sensor cost = the step with all three sensors minus the step without. The training setting")
-    w("is crop-aware casting with self-occlusion (`policies/configs/unified.yaml`).")
+    w("is crop-aware casting with self-occlusion (`policies/configs/unified.yaml`). *Images only*:")
+    w("the training setting for a policy that reads only the depth images (the depth CNN: no LiDAR")
+    w("sweep, no points); *no outputs*: for one that reads neither (a blind or height-sampling policy")
+    w("in a bench beside a perceptive method), `SensorRigConfig::points` and `::images`.")
     w("")
-    w("| terrain | no sensors µs | full µs | crop-aware µs | training setting µs | sensor cost (training) µs | sensor cost / physics | LiDAR rays per step full -> cast | camera rays per step |")
-    w("|---|---|---|---|---|---|---|---|---|")
+    w("| terrain | no sensors µs | full µs | crop-aware µs | training setting µs | sensor cost (training) µs | sensor cost / physics | images only µs | no outputs µs | LiDAR rays per step full -> cast | camera rays per step |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
     for t, name in enumerate(TERRAINS):
-        s = [get(f"BM_EnvStep/{t}/{m}") for m in (-1, 0, 1, 2)]
+        s = [get(f"BM_EnvStep/{t}/{m}") for m in (-1, 0, 1, 2, 3, 4)]
         base = cpu_us(s[0])
         cost = cpu_us(s[3]) - base
         w(f"| {name} | {base:.0f} | {cpu_us(s[1]):.0f} | {cpu_us(s[2]):.0f} | {cpu_us(s[3]):.0f} | "
-          f"{cost:.0f} | {cost / base:.1f}x | {s[3]['lidar_pattern_rays_per_step']:,.0f} -> "
+          f"{cost:.0f} | {cost / base:.1f}x | {cpu_us(s[4]):.0f} | {cpu_us(s[5]):.0f} | "
+          f"{s[3]['lidar_pattern_rays_per_step']:,.0f} -> "
           f"{s[3]['lidar_rays_cast_per_step']:,.0f} | {s[3]['camera_rays_cast_per_step']:,.0f} |")
     print("\n".join(out))
 
