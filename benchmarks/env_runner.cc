@@ -106,11 +106,7 @@ const TerrainTile& EnvRunnerShared::tile_for(const EpisodeKey& key) const {
 }
 
 TerrainTile make_setting_terrain_tile(const ExactSetting& setting, std::uint64_t seed) {
-  TerrainTile t;
-  t.mesh = std::make_shared<const TerrainMesh>(make_setting_tile(setting, seed));
-  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh, setting.name);
-  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh, setting.name);
-  return t;
+  return make_terrain_tile(make_setting_tile(setting, seed), setting.name);
 }
 
 std::shared_ptr<const EnvRunnerShared> make_env_runner_shared(const Protocol& protocol,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <utility>
 
 namespace unipoint {
 namespace {
@@ -12,6 +13,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+TerrainTile make_terrain_tile(TerrainMesh mesh, const std::string& what) {
+  TerrainTile t;
+  t.mesh = std::make_shared<const TerrainMesh>(std::move(mesh));
+  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh, what);
+  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh, what);
+  return t;
+}
 
 TerrainGrid::TerrainGrid(const TerrainGridOptions& options) : options_(options) {
   if (options_.build_embree && !options_.device) options_.device = EmbreeDevice::shared();

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "terrains/bullet_terrain.h"
 #include "terrains/embree_scene.h"
@@ -22,6 +23,10 @@ struct TerrainTile {
   double bullet_s = 0.0;    // time to build the Bullet BVH shape
   double embree_s = 0.0;    // time to build and commit the Embree scene
 };
+
+// One tile outside a grid (an exact setting of a protocol, a test's own tile): the mesh with
+// its Bullet shape and its Embree scene on the shared device; `what` names it in their errors.
+TerrainTile make_terrain_tile(TerrainMesh mesh, const std::string& what = "terrain");
 
 struct TerrainGridOptions {
   std::uint64_t seed = 0;

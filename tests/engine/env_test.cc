@@ -7,6 +7,7 @@
 #include <set>
 
 #include "terrains/terrain_generator.h"
+#include "terrains/terrain_grid.h"
 
 namespace unipoint {
 namespace {
@@ -17,11 +18,7 @@ std::shared_ptr<const RobotAsset> robot() {
 }
 
 TerrainTile make_tile(TerrainType type, int level) {
-  TerrainTile t;
-  t.mesh = std::make_shared<const TerrainMesh>(generate_level_tile(type, level, 7));
-  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh);
-  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh);
-  return t;
+  return make_terrain_tile(generate_level_tile(type, level, 7));
 }
 
 EnvConfig quiet_config() {

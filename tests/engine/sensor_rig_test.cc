@@ -9,6 +9,7 @@
 #include "engine/env.h"
 #include "terrains/primitives.h"
 #include "terrains/terrain_generator.h"
+#include "terrains/terrain_grid.h"
 
 namespace unipoint {
 namespace {
@@ -19,11 +20,7 @@ std::shared_ptr<const RobotAsset> robot() {
 }
 
 TerrainTile tile_of(TerrainType type, int level) {
-  TerrainTile t;
-  t.mesh = std::make_shared<const TerrainMesh>(generate_level_tile(type, level, 7));
-  t.bullet = std::make_shared<const BulletTerrain>(*t.mesh);
-  t.embree = std::make_shared<const EmbreeScene>(EmbreeDevice::shared(), *t.mesh);
-  return t;
+  return make_terrain_tile(generate_level_tile(type, level, 7));
 }
 
 TEST(SensorRig, StandingRobotSeesTheFloorAsTokens) {
