@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "benchmarks/number_format.h"
 #include "benchmarks/success_stats.h"
@@ -16,20 +17,22 @@
 namespace unipoint {
 namespace {
 
-std::string method_of(const std::vector<EpisodeRecord>& records, std::string wanted, char side) {
+// `side` is 'a' or 'b'; `run` names the run in errors ("a", or "a2" for the second pair's A).
+std::string method_of(const std::vector<EpisodeRecord>& records, std::string wanted, char side,
+                      const std::string& run) {
   std::set<std::string> methods;
   for (const auto& r : records) methods.insert(r.key.method);
   std::string names;
   for (const auto& m : methods) names += (names.empty() ? "" : ", ") + m;
   if (wanted.empty()) {
     if (methods.size() == 1) return *methods.begin();
-    throw std::runtime_error(std::string("compare: run ") + side + " holds " +
+    throw std::runtime_error("compare: run " + run + " holds " +
                              (methods.empty() ? std::string("no episodes")
                                               : "the methods " + names) +
                              "; name one with --method-" + side);
   }
   if (!methods.count(wanted)) {
-    throw std::runtime_error(std::string("compare: run ") + side + " has no method '" + wanted +
+    throw std::runtime_error("compare: run " + run + " has no method '" + wanted +
                              "' (it holds: " + names + ")");
   }
   return wanted;
@@ -94,38 +97,52 @@ nlohmann::json manifest_of(const std::filesystem::path& run) {
 
 PairedComparisonResult compare_episodes(const std::vector<EpisodeRecord>& a, std::string method_a,
                                         const std::vector<EpisodeRecord>& b, std::string method_b) {
-  method_a = method_of(a, method_a, 'a');
-  method_b = method_of(b, method_b, 'b');
-  std::map<EpisodeKey, const EpisodeRecord*> twins_b;
-  for (const auto& r : b) {
-    if (r.key.method == method_b) twins_b[without_method(r.key)] = &r;
-  }
+  return compare_episodes({RunPair{&a, std::move(method_a), &b, std::move(method_b)}});
+}
+
+PairedComparisonResult compare_episodes(const std::vector<RunPair>& pairs) {
+  if (pairs.empty()) throw std::invalid_argument("compare: no pair of runs to compare");
   PairedComparisonResult result;
-  std::vector<std::string> order;
+  std::vector<std::string> order;  // terrains in first-appearance order of the A runs
   std::map<std::string, Accumulator> by_terrain;
   Accumulator all;
-  std::size_t paired_b = 0, in_b = twins_b.size();
-  for (const auto& r : a) {
-    if (r.key.method != method_a) continue;
-    const auto twin = twins_b.find(without_method(r.key));
-    if (twin == twins_b.end()) {
-      ++result.unpaired_a;
-      continue;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const RunPair& pair = pairs[k];
+    if (!pair.a || !pair.b) throw std::invalid_argument("compare: a run pair without its records");
+    const std::string suffix = k == 0 ? "" : std::to_string(k + 1);
+    const std::string method_a = method_of(*pair.a, pair.method_a, 'a', "a" + suffix);
+    const std::string method_b = method_of(*pair.b, pair.method_b, 'b', "b" + suffix);
+    std::map<EpisodeKey, const EpisodeRecord*> twins_b;
+    for (const auto& r : *pair.b) {
+      if (r.key.method == method_b) twins_b[without_method(r.key)] = &r;
     }
-    ++paired_b;  // found, whether or not a fault drops the pair
-    if (r.outcome == EpisodeEnd::kSimFault || twin->second->outcome == EpisodeEnd::kSimFault) {
-      ++result.unpaired_a;
-      ++result.unpaired_b;
-      continue;
+    const std::size_t pairs_before = all.row.pairs;
+    std::size_t paired_b = 0;
+    for (const auto& r : *pair.a) {
+      if (r.key.method != method_a) continue;
+      const auto twin = twins_b.find(without_method(r.key));
+      if (twin == twins_b.end()) {
+        ++result.unpaired_a;
+        continue;
+      }
+      ++paired_b;  // found, whether or not a fault drops the pair
+      if (r.outcome == EpisodeEnd::kSimFault || twin->second->outcome == EpisodeEnd::kSimFault) {
+        ++result.unpaired_a;
+        ++result.unpaired_b;
+        continue;
+      }
+      if (!by_terrain.count(r.key.terrain)) order.push_back(r.key.terrain);
+      by_terrain[r.key.terrain].add(r, *twin->second);
+      all.add(r, *twin->second);
     }
-    if (!by_terrain.count(r.key.terrain)) order.push_back(r.key.terrain);
-    by_terrain[r.key.terrain].add(r, *twin->second);
-    all.add(r, *twin->second);
-  }
-  result.unpaired_b += in_b - paired_b;
-  if (all.row.pairs == 0) {
-    throw std::runtime_error("compare: no episode of '" + method_a + "' has a twin in '" + method_b +
-                             "' (another protocol?)");
+    result.unpaired_b += twins_b.size() - paired_b;
+    if (all.row.pairs == pairs_before) {
+      throw std::runtime_error("compare: " +
+                               (pairs.size() > 1 ? "run pair " + std::to_string(k + 1) + ": "
+                                                 : std::string()) +
+                               "no episode of '" + method_a + "' has a twin in '" + method_b +
+                               "' (another protocol?)");
+    }
   }
   for (const auto& t : order) {
     PairedComparison row = by_terrain[t].finish();

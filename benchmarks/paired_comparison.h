@@ -41,6 +41,21 @@ struct PairedComparisonResult {
 PairedComparisonResult compare_episodes(const std::vector<EpisodeRecord>& a, std::string method_a,
                                         const std::vector<EpisodeRecord>& b, std::string method_b);
 
+// One pair of runs for the pooled comparison below (the records are not owned).
+struct RunPair {
+  const std::vector<EpisodeRecord>* a = nullptr;
+  std::string method_a;
+  const std::vector<EpisodeRecord>* b = nullptr;
+  std::string method_b;
+};
+
+// Several pairs of runs pooled, e.g. A and B trained with several seeds and each pair benched
+// alike: episodes are matched within each pair only, and every matched pair of every run pair is
+// one more pair of the rows. Counts add, the McNemar tests take the pooled discordant counts, and
+// the distance statistics are over all the pairs. A run pair in which no episode has a twin is an
+// error naming it (1-based); so is an empty list.
+PairedComparisonResult compare_episodes(const std::vector<RunPair>& pairs);
+
 // The result as CSV, one row per terrain and "all".
 std::string paired_comparison_csv(const PairedComparisonResult& result);
 

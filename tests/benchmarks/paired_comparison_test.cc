@@ -103,6 +103,39 @@ TEST(PairedComparison, TenNewFallsInTenPairsAreSignificant) {
   EXPECT_EQ(all.distance_diff_se_m, 0.0);  // every difference the same
 }
 
+// Two pairs of runs pooled (one per training seed, say): the first is run_a/run_b above, the
+// second twelve beam episodes of which ten fall only in B.
+TEST(PairedComparison, PairsOfSeveralRunsPoolTheirCounts) {
+  const std::vector<EpisodeRecord> a1 = run_a(), b1 = run_b();
+  std::vector<EpisodeRecord> a2, b2;
+  for (int env = 0; env < 12; ++env) {
+    a2.push_back(record("x", "beam", env, env < 10 ? T : F, 3, 20));
+    b2.push_back(record("y", "beam", env, F, 1, 2));
+  }
+  const PairedComparisonResult r =
+      compare_episodes({RunPair{&a1, "", &b1, ""}, RunPair{&a2, "", &b2, ""}});
+  ASSERT_EQ(r.rows.size(), 4u);  // stairs, gap, beam, all
+  EXPECT_EQ(r.rows[2].terrain, "beam");
+  EXPECT_EQ(r.rows[2].pairs, 12u);
+  const PairedComparison& all = r.rows[3];
+  EXPECT_EQ(all.pairs, 18u);
+  EXPECT_EQ(all.falls_added, 11u);   // 1 + 10
+  EXPECT_EQ(all.falls_removed, 2u);  // 2 + 0
+  EXPECT_NEAR(all.fall_p, 2.0 * (1 + 13 + 78) / 8192.0, 1e-12);  // exact, on 11 against 2
+  EXPECT_EQ(all.successes_b, 2u);
+  EXPECT_NEAR(all.distance_diff_m, (10.0 - 24.0) / 18.0, 1e-12);  // diffs: 10 in all, 12 x -2
+  EXPECT_EQ(r.unpaired_a, 1u);
+  EXPECT_EQ(r.unpaired_b, 2u);
+  // pooling a pair with itself doubles the counts and keeps the means
+  const PairedComparison twice =
+      compare_episodes({RunPair{&a1, "", &b1, ""}, RunPair{&a1, "", &b1, ""}}).rows.back();
+  const PairedComparison once = compare_episodes(a1, "", b1, "").rows.back();
+  EXPECT_EQ(twice.pairs, 2 * once.pairs);
+  EXPECT_EQ(twice.falls_removed, 2 * once.falls_removed);
+  EXPECT_DOUBLE_EQ(twice.distance_diff_m, once.distance_diff_m);
+  EXPECT_LT(twice.distance_diff_se_m, once.distance_diff_se_m);
+}
+
 std::string error_of(const std::function<void()>& f) {
   try {
     f();
@@ -125,6 +158,13 @@ TEST(PairedComparison, MethodsAreChosenOrNamedAndUnpairedRunsRefused) {
   for (auto& r : elsewhere) r.key.level = 9;
   EXPECT_THAT(error_of([&] { compare_episodes(run_a(), "", elsewhere, ""); }),
               HasSubstr("no episode of 'x' has a twin in 'y'"));
+  // in a pooled comparison the error names the run pair and its runs
+  const std::vector<EpisodeRecord> a = run_a(), b = run_b();
+  EXPECT_THAT(error_of([&] { compare_episodes({RunPair{&a, "", &b, ""}, RunPair{&a, "", &elsewhere, ""}}); }),
+              HasSubstr("run pair 2: no episode of 'x' has a twin in 'y'"));
+  EXPECT_THAT(error_of([&] { compare_episodes({RunPair{&a, "", &b, ""}, RunPair{&two, "", &b, ""}}); }),
+              HasSubstr("run a2 holds the methods x, y; name one with --method-a"));
+  EXPECT_THAT(error_of([] { compare_episodes(std::vector<RunPair>{}); }), HasSubstr("no pair of runs"));
 }
 
 TEST(PairedComparison, RunsOfAnotherRunSeedAreRefused) {
