@@ -31,6 +31,11 @@ if(UNIPOINT_BUILD_TESTS)
   add_test(NAME cli.version COMMAND unipoint --version)
   set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION
     "Bullet +3\\.[0-9]+.*Embree +3\\.[0-9.]+.*libtorch [0-9.]+ \\(BLAS [^\n]*openblas")
+  # `compare` takes runs in pairs: an odd count is refused before any file is read, with a
+  # message that says so and how many were given (the library's own errors are unit tests)
+  add_test(NAME cli.compare_refuses_an_odd_number_of_runs
+           COMMAND sh -c "out=$($0 compare a b c 2>&1) && exit 1; case \"$out\" in *'runs come in pairs'*'got 3'*) exit 0;; esac; echo \"$out\"; exit 1"
+                   $<TARGET_FILE:unipoint>)
 endif()
 
 if(UNIPOINT_BUILD_PERF)

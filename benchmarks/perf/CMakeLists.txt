@@ -59,3 +59,13 @@ if(PCL_FOUND AND UNIPOINT_BUILD_TESTS)
   add_test(NAME perf.point_pipeline_pcl_cross_check COMMAND perf_point_pipeline --pcl_check_only)
   set_tests_properties(perf.point_pipeline_pcl_cross_check PROPERTIES TIMEOUT 120)
 endif()
+
+# not a Google benchmark: the PPO update repeated without the simulation, to look for memory
+# corruption in the multithreaded update (train_update_stress.cc says how to run it)
+if(TARGET unipoint_policies)
+  add_executable(train_update_stress train_update_stress.cc)
+  target_compile_options(train_update_stress PRIVATE ${UNIPOINT_WARNING_FLAGS})
+  target_include_directories(train_update_stress PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(train_update_stress PRIVATE unipoint_policies unipoint_core CLI11::CLI11)
+  set_target_properties(train_update_stress PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/perf)
+endif()
