@@ -172,7 +172,7 @@ CrossAttentionImpl::CrossAttentionImpl(std::int64_t state_dim, std::int64_t poin
 }
 
 torch::Tensor CrossAttentionImpl::forward(const torch::Tensor& s, const torch::Tensor& points,
-                                          const torch::Tensor& mask) {
+                                          const torch::Tensor& mask, torch::Tensor* weights) {
   const std::int64_t b = s.size(0);
   const torch::Tensor q = linear(query, s).view({b, heads_, 1, point_dim_});
   // u_h = W_k,h^T q_h, so that u_h . p_n = q_h . (W_k,h p_n)
@@ -183,7 +183,7 @@ torch::Tensor CrossAttentionImpl::forward(const torch::Tensor& s, const torch::T
       matmul_counted(u * scale, points.transpose(1, 2)) + (valid - 1.0f) * 1e9f;  // [B, h, N]
   // times the mask: with no valid token at all the context is 0 rather than an average of padding
   const torch::Tensor w = torch::softmax(scores, -1) * valid;
-  last_weights = w.detach();  // for Policy::last_attention (a handle, no copy)
+  if (weights != nullptr) *weights = w.detach();  // for Policy::last_attention (a handle, no copy)
   const torch::Tensor context = matmul_counted(w, points);  // [B, h, d]
   return linear(out, context.reshape({b, heads_ * point_dim_}));
 }
@@ -297,6 +297,7 @@ ObsFieldMask ActorCriticImpl::actor_fields() const { return unipoint::actor_fiel
 int ActorCriticImpl::num_tokens() const { return network_kind_info(config_.kind).num_tokens; }
 
 ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
+  ActorOutput out;
   torch::Tensor s;
   {
     MacBlock block("proprio");
@@ -311,7 +312,7 @@ ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
     }
     if (!cross_.is_empty()) {
       MacBlock block("cross_attention");
-      parts.push_back(cross_->forward(s, p, obs.token_mask));
+      parts.push_back(cross_->forward(s, p, obs.token_mask, &out.attention));
     } else {
       MacBlock block("concat");
       const torch::Tensor per_token = F::elu(linear(concat_reduce_, p)) * obs.token_mask.unsqueeze(-1);
@@ -329,7 +330,6 @@ ActorOutput ActorCriticImpl::actor(const TorchObs& obs) {
   }
   MacBlock block("trunk");
   const torch::Tensor h = trunk_->forward(parts.size() == 1 ? s : torch::cat(parts, 1));
-  ActorOutput out;
   {
     MacBlock head("head");
     out.mean = linear(mean_head_, h);

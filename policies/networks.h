@@ -112,12 +112,14 @@ TORCH_MODULE(PointEncoder);
 class CrossAttentionImpl : public torch::nn::Module {
  public:
   CrossAttentionImpl(std::int64_t state_dim, std::int64_t point_dim, std::int64_t heads);
+  // With `weights` given, also the softmax weights [B, heads, N], detached. Nothing is kept in
+  // the module: the trainer's update workers run forwards of one module on several threads at
+  // once, and a member written by each forward was a data race (it corrupted the heap, session 18).
   torch::Tensor forward(const torch::Tensor& s, const torch::Tensor& points,
-                        const torch::Tensor& mask);
+                        const torch::Tensor& mask, torch::Tensor* weights = nullptr);
 
   torch::nn::Linear query{nullptr}, out{nullptr};
   torch::Tensor key_weight;  // [heads, head_dim (query side), point_dim]
-  torch::Tensor last_weights;  // softmax weights of the last forward, detached  [B, heads, N]
 
  private:
   std::int64_t heads_, point_dim_;
@@ -142,6 +144,8 @@ TORCH_MODULE(DepthEncoder);
 struct ActorOutput {
   torch::Tensor mean;     // [B, 23]
   torch::Tensor log_std;  // [B, 23], clipped to [-6, 2]
+  // [B, heads, N] cross-attention weights, detached (undefined for a network without one)
+  torch::Tensor attention;
 };
 
 class ActorCriticImpl : public torch::nn::Module {
@@ -170,10 +174,6 @@ class ActorCriticImpl : public torch::nn::Module {
   void set_action_log_std(float log_std);
   ObsFieldMask actor_fields() const;
   int num_tokens() const;
-  // Cross-attention weights of the last actor() [B, heads, N]; undefined without cross-attention.
-  torch::Tensor last_cross_attention() const {
-    return cross_.is_empty() ? torch::Tensor() : cross_->last_weights;
-  }
 
  private:
   torch::Tensor normalized_proprio(const TorchObs& obs) const;

@@ -106,8 +106,10 @@ struct NetworkPolicy::Impl {
   bool fast_enabled = true;
   UniPointFastWeights fast;
   std::int64_t fast_version = -1;
-  // token attention of the last fast-path act() (the torch path leaves it in the module)
+  // token attention of the last act(): the fast path's per token, or the torch path's
+  // cross-attention weights [B, heads, N] (undefined for a network without cross-attention)
   std::vector<float> attention;
+  torch::Tensor attention_weights;
   bool attention_fast = false;
 
   static bool cpu_supports_fast() {
@@ -229,7 +231,9 @@ PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngi
     }
     torch::InferenceMode guard;
     impl_->attention_fast = false;
+    impl_->attention_weights = torch::Tensor();
     const nets::ActorOutput a = impl_->net->actor(nets::to_torch(obs, in.fields, in.num_tokens));
+    impl_->attention_weights = a.attention;
     out->actions = to_float_tensor(a.mean);
     if (mode == ActMode::kSample) {
       if (rng == nullptr) return error_result(name(), "sampling needs a random stream");
@@ -256,7 +260,7 @@ PolicyResult NetworkPolicy::act(const Observation& obs, ActMode mode, RandomEngi
 
 std::vector<float> NetworkPolicy::last_attention() const {
   if (impl_->attention_fast) return impl_->attention;
-  const torch::Tensor w = impl_->net->last_cross_attention();
+  const torch::Tensor& w = impl_->attention_weights;
   if (!w.defined() || w.dim() != 3 || w.size(0) < 1) return {};
   torch::InferenceMode guard;
   const torch::Tensor m = w[0].mean(0).to(torch::kFloat).contiguous();

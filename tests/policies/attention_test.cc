@@ -53,6 +53,26 @@ TEST(LastAttention, SoftmaxOverValidTokensOnBothForwardPaths) {
   for (int t = 0; t < kNumTokens; ++t) EXPECT_NEAR(per_path[0][t], per_path[1][t], 1e-5) << t;
 }
 
+// last_attention() is the last act()'s, whatever else runs the network after it: the weights
+// travel out of the forward with its output, not through the module (which an earlier version
+// kept them in, so that log_std() replaced them; and two threads' forwards raced on them).
+TEST(LastAttention, IsTheLastActsWhateverElseRunsTheNetwork) {
+  auto policy = open_policy("unipoint", 4);
+  auto* net = dynamic_cast<NetworkPolicy*>(policy.get());
+  ASSERT_NE(net, nullptr);
+  net->set_fast_path(false);
+  ActionBatch out;
+  ASSERT_TRUE(policy->act_mean(token_observation(37), &out).ok());
+  const std::vector<float> after_act = policy->last_attention();
+  ASSERT_EQ(after_act.size(), static_cast<std::size_t>(kNumTokens));
+  // a forward over another observation, with tokens 200.. masked out
+  net->log_std(token_observation(kNumTokens - 200));
+  const std::vector<float> later = policy->last_attention();
+  ASSERT_EQ(later.size(), after_act.size());
+  for (int t = 0; t < kNumTokens; ++t) EXPECT_EQ(later[t], after_act[t]) << t;
+  EXPECT_GT(later[250], 0.0f);  // valid in the act()'s observation, padding in log_std()'s
+}
+
 TEST(LastAttention, EmptyForPoliciesWithoutCrossAttention) {
   auto policy = open_policy("blind", 1);
   Observation obs;
