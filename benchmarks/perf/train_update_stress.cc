@@ -1,9 +1,8 @@
-// train_update_stress: the PPO update of a real training run, repeated without the simulation, to
-// find out whether the update alone (libtorch autograd on `update_workers` threads, OpenBLAS)
-// corrupts memory. Two UniPoint runs stopped inside the update with 2 workers (session 15: an
-// internal assert in autograd::grad; session 17: glibc's "corrupted size vs. prev_size"), about
-// once per 100 iterations, with the simulation's threads in the same process; docs/training.md
-// ("Update workers") has the history.
+// train_update_stress: the PPO update of a real training run, repeated without the simulation,
+// for soaks of the multithreaded update (libtorch autograd on `update_workers` threads, OpenBLAS)
+// under MALLOC_CHECK_=3 or a sanitizer (scripts/tsan_update_check.sh builds it with
+// ThreadSanitizer). Two UniPoint runs stopped inside the update with 2 workers (sessions 15 and
+// 17); the cause was a data race of ours, found with it (docs/training.md, "Update workers").
 //
 // The environments are the humanoid's, built from the config as `unipoint train` builds them,
 // but only the first --record-steps steps are simulated: from then on every step returns the
@@ -117,6 +116,9 @@ int run(int argc, char** argv) {
   c.checkpoint_every = iterations;  // one checkpoint, at the end: the update is what is stressed
   if (num_envs > 0) c.num_envs = num_envs;
   if (update_workers > 0) c.update_workers = update_workers;
+  if (c.update_workers > 1 && c.learn_threads != 1)
+    throw std::runtime_error("--update-workers " + std::to_string(c.update_workers) + ": " + config_yaml.string() +
+                             " sets learn_threads " + std::to_string(c.learn_threads) + ", and workers need 1");
   finalize_train_config(&c);
   if (std::filesystem::exists(out_dir / "trainer_state.pt"))
     throw std::runtime_error(out_dir.string() + " holds a run already");
