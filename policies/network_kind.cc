@@ -63,4 +63,14 @@ NetworkKind network_kind_from_name(std::string_view name) {
                            valid);
 }
 
+NetworkKind policy_kind_from_name(std::string_view name) {
+  if (name == "height") return NetworkKind::kHeightSampling;
+  if (name == "cnn") return NetworkKind::kDepthCnn;
+  try {
+    return network_kind_from_name(name);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + " (or the short names height, cnn)");
+  }
+}
+
 }  // namespace unipoint

@@ -35,6 +35,9 @@ const NetworkKindInfo& network_kind_info(NetworkKind kind);
 // Throws std::runtime_error listing the valid names.
 NetworkKind network_kind_from_name(std::string_view name);
 bool is_network_kind_name(std::string_view name);
+// `unipoint train --policy`'s names: the short names height and cnn beside the network
+// names. Throws std::runtime_error listing both.
+NetworkKind policy_kind_from_name(std::string_view name);
 
 // How the Gaussian head's log-std is produced; both are clipped to [kLogStdMin, kLogStdMax].
 enum class LogStdMode { kStateIndependent, kStateDependent };

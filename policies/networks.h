@@ -114,7 +114,8 @@ class CrossAttentionImpl : public torch::nn::Module {
   CrossAttentionImpl(std::int64_t state_dim, std::int64_t point_dim, std::int64_t heads);
   // With `weights` given, also the softmax weights [B, heads, N], detached. Nothing is kept in
   // the module: the trainer's update workers run forwards of one module on several threads at
-  // once, and a member written by each forward was a data race (it corrupted the heap, session 18).
+  // once, and a member written by each forward was a data race (found in session 18; the likely
+  // cause of two UniPoint runs' stops, docs/training.md "Update workers").
   torch::Tensor forward(const torch::Tensor& s, const torch::Tensor& points,
                         const torch::Tensor& mask, torch::Tensor* weights = nullptr);
 

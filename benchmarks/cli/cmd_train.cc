@@ -34,15 +34,11 @@ struct TrainArgs {
   std::int64_t seed = -1;
 };
 
-// The short names next to the network names.
 NetworkKind policy_kind(const std::string& name) {
-  if (name == "height") return NetworkKind::kHeightSampling;
-  if (name == "cnn") return NetworkKind::kDepthCnn;
   try {
-    return network_kind_from_name(name);
+    return policy_kind_from_name(name);
   } catch (const std::runtime_error& e) {
-    throw std::runtime_error("--policy '" + name + "': " + e.what() +
-                             " (or the short names height, cnn)");
+    throw std::runtime_error("--policy '" + name + "': " + e.what());
   }
 }
 

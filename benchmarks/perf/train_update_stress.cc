@@ -23,14 +23,13 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/atomic_file.h"
 #include "core/config_yaml.h"
 #include "policies/humanoid_rollout_env.h"
 #include "policies/network_kind.h"
@@ -84,12 +83,6 @@ class ReplayedRolloutEnv final : public RolloutEnv {
   std::vector<Observation> observations_;  // the observation after each recorded step
 };
 
-NetworkKind policy_kind(const std::string& name) {
-  if (name == "height") return NetworkKind::kHeightSampling;
-  if (name == "cnn") return NetworkKind::kDepthCnn;
-  return network_kind_from_name(name);
-}
-
 int run(int argc, char** argv) {
   CLI::App app{"The PPO update of a training run, repeated without the simulation"};
   std::string policy = "unipoint";
@@ -107,11 +100,8 @@ int run(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
-  std::ifstream in(config_yaml);
-  std::stringstream text;
-  text << in.rdbuf();
-  TrainConfig c = read_train_config(ConfigNode::parse(text.str(), config_yaml.string()));
-  c.policy = policy_kind(policy);
+  TrainConfig c = read_train_config(ConfigNode::parse(read_file(config_yaml), config_yaml.string()));
+  c.policy = policy_kind_from_name(policy);
   c.iterations = iterations;
   c.checkpoint_every = iterations;  // one checkpoint, at the end: the update is what is stressed
   if (num_envs > 0) c.num_envs = num_envs;
