@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -19,6 +18,7 @@
 #include "benchmarks/result_tables.h"
 #include "benchmarks/success_stats.h"
 #include "core/atomic_file.h"
+#include "core/utc_time.h"
 #include "core/version.h"
 #include "policies/network_kind.h"
 #include "terrains/difficulty_table.h"
@@ -131,9 +131,7 @@ void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                         {"values", values}, {"exact_parameters", true},
                         {"direction", s.backward ? "backward" : "forward"}});
   }
-  const std::time_t t = std::time(nullptr);
-  char when[32];
-  std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  const std::string when = utc_now_iso8601();
   nlohmann::json m = {
       {"protocol", {{"name", protocol.name}, {"file", protocol_file_for_manifest(protocol.source)},
                     {"fingerprint", fingerprint}, {"run_seed", protocol.run_seed},

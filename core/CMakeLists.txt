@@ -11,7 +11,7 @@ add_custom_target(unipoint_git_commit
   COMMENT "Recording the git commit")
 
 unipoint_library(unipoint_core
-  SOURCES atomic_file.cc config_yaml.cc machine_info.cc mpi_comm.cc progress.cc random_stream.cc thread_pool.cc
+  SOURCES atomic_file.cc config_yaml.cc machine_info.cc mpi_comm.cc progress.cc random_stream.cc thread_pool.cc utc_time.cc
           version.cc
   PUBLIC_DEPS yaml-cpp Eigen3::Eigen Threads::Threads
   PRIVATE_DEPS unipoint::bullet unipoint::embree)

@@ -254,6 +254,25 @@ void write_training_card(const std::filesystem::path& dir, const TrainingCard& c
     for (int n : c.level_histograms[t]) md << " " << n << " |";
     md << "\n";
   }
+  if (!c.sessions.empty()) {
+    md << "\n## Sessions: which process trained which iterations\n\n"
+          "| iterations | environment steps | wall time | steps/s | started (UTC) | began | git commit | "
+          "build | machine | layout |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const TrainingSession& s : c.sessions) {
+      char hours[32], rate[32];
+      std::snprintf(hours, sizeof hours, "%.2f h", s.wall_time_s / 3600.0);
+      if (s.wall_time_s > 0) std::snprintf(rate, sizeof rate, "%.0f", s.env_steps / s.wall_time_s);
+      else std::snprintf(rate, sizeof rate, "n/a");
+      auto or_unknown = [](const std::string& v) { return v.empty() ? std::string("not recorded") : v; };
+      const std::string range = s.end_iteration > s.first_iteration
+                                    ? std::to_string(s.first_iteration) + "-" + std::to_string(s.end_iteration - 1)
+                                    : "none (at " + std::to_string(s.first_iteration) + ")";
+      md << "| " << range << " | " << s.env_steps << " | " << hours
+         << " | " << rate << " | " << or_unknown(s.started_utc) << " | " << s.began << " | "
+         << or_unknown(s.git_commit) << " | " << or_unknown(s.build_type) << " | " << or_unknown(s.machine)
+         << " | " << or_unknown(s.layout) << " |\n";
+    }
+  }
   md << "\nLearning curve: `learning_curve.svg` (and `learning_curve.png`: the same panels, "
         "without text); every iteration: `log.csv`.\n";
   write_file_atomic(dir / "training_card.md", md.str());

@@ -12,6 +12,18 @@
 
 namespace unipoint {
 
+// One process's stretch of a run: the fresh start, and each --resume after it. A run trained over
+// several sessions, machines or builds says which of them made which iterations.
+struct TrainingSession {
+  int first_iteration = 0, end_iteration = 0;  // iterations [first, end) of the run
+  std::int64_t env_steps = 0;                  // over all ranks, in this session
+  double wall_time_s = 0;                      // this session's (the run's own total is the card's)
+  std::string started_utc;                     // ISO 8601; empty: not recorded
+  std::string began;  // how it started: "from the seed", "warm start", "resumed", ...
+  std::string git_commit, build_type, machine;
+  std::string layout;  // "1 rank x 2 threads, 2 update workers"
+};
+
 struct TrainingCard {
   std::string policy;
   int iterations = 0;
@@ -26,6 +38,7 @@ struct TrainingCard {
   // generation, nearest first; empty for a run initialized from its seed
   std::vector<std::string> initialized_from;
   std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
+  std::vector<TrainingSession> sessions;  // oldest first; none: the section is left out
 };
 
 // Reads `log_csv` and writes an SVG with three panels sharing the x axis (environment steps),
@@ -34,7 +47,7 @@ void write_learning_curve(const std::filesystem::path& log_csv, const std::files
 
 // training_card.md in `dir`, with the last 20 log rows' figures: episode return, length,
 // success and fall rate per episode (each row weighted by its `episodes`, rows without any
-// skipped), mean level and throughput as means over the rows.
+// skipped), mean level and throughput as means over the rows; and a table of its sessions.
 void write_training_card(const std::filesystem::path& dir, const TrainingCard& card);
 
 }  // namespace unipoint

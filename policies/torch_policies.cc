@@ -6,13 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cmath>
-#include <ctime>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/atomic_file.h"
+#include "core/utc_time.h"
 #include "policies/network_policy.h"
 #include "policies/networks.h"
 #include "policies/unipoint_fast.h"
@@ -29,15 +28,6 @@ FloatTensor to_float_tensor(const torch::Tensor& t) {
   out.shape.assign(c.sizes().begin(), c.sizes().end());
   out.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
   return out;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 nlohmann::json meta_to_json(const CheckpointMeta& m) {
@@ -286,7 +276,7 @@ void NetworkPolicy::save_checkpoint(const std::filesystem::path& path, Checkpoin
   meta.obs_spec_version = kObservationSpecVersion;
   meta.log_std_mode = meta_.log_std_mode;
   meta.gait_clock = meta_.gait_clock;
-  if (meta.saved_utc.empty()) meta.saved_utc = utc_now();
+  if (meta.saved_utc.empty()) meta.saved_utc = utc_now_iso8601();
   torch::serialize::OutputArchive archive;
   archive.write(kMetaKey, c10::IValue(meta_to_json(meta).dump()));
   impl_->net->save(archive);

@@ -188,8 +188,18 @@ TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
   const auto every = fresh_dir("checkpoint_every_iteration");
   train(tiny(4, 1), every, false);
   expect_same_network(straight / "policy.ckpt", every / "policy.ckpt");
-  // the card and the curve are written
-  EXPECT_TRUE(std::filesystem::exists(resumed / "training_card.md"));
+  // the card and the curve are written; the card names each session and what it trained
+  const std::string card = read_file(resumed / "training_card.md");
+  EXPECT_NE(card.find("| 0-1 | 128 | "), std::string::npos) << card;
+  EXPECT_NE(card.find("| 2-3 | 128 | "), std::string::npos) << card;
+  EXPECT_NE(card.find(" | resumed, episodes replayed exactly | "), std::string::npos) << card;
+  // each session's own layout: the first ran 1 simulation thread, the resume 2
+  EXPECT_NE(card.find("| 1 rank x 1 simulation thread, 1 update worker, 1 BLAS thread |"), std::string::npos) << card;
+  EXPECT_NE(card.find("| 1 rank x 2 simulation threads, 1 update worker, 1 BLAS thread |"), std::string::npos) << card;
+  const std::string straight_card = read_file(straight / "training_card.md");
+  EXPECT_NE(straight_card.find("| 0-3 | 256 | "), std::string::npos) << straight_card;
+  EXPECT_NE(straight_card.find(" | from the seed | "), std::string::npos) << straight_card;
+  EXPECT_EQ(straight_card.find("resumed"), std::string::npos) << straight_card;
   EXPECT_NE(read_file(resumed / "learning_curve.svg").find("<polyline"), std::string::npos);
   // the checkpoint says how it was made
   const CheckpointMeta meta = read_checkpoint_meta(resumed / "policy.ckpt");
