@@ -3,7 +3,7 @@
 find_package(Torch REQUIRED)
 set(TORCH_SOURCES torch_runtime.cc networks.cc torch_policies.cc ppo_trainer.cc ppo_loss.cc)
 unipoint_library(unipoint_policies
-  SOURCES ${TORCH_SOURCES} humanoid_rollout_env.cc network_kind.cc policy.cc train_config.cc training_log.cc running_stats.cc gae.cc learning_curve.cc plugin_policy.cc process_policy.cc compute_table.cc unipoint_fast.cc
+  SOURCES ${TORCH_SOURCES} humanoid_rollout_env.cc network_kind.cc policy.cc train_config.cc training_log.cc running_stats.cc gae.cc learning_curve.cc training_sessions.cc plugin_policy.cc process_policy.cc compute_table.cc unipoint_fast.cc
   PUBLIC_DEPS unipoint_core unipoint_engine
   PRIVATE_DEPS ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json PNG::PNG ${CMAKE_DL_LIBS})
 # torch's own headers warn under -Wextra; they are third-party, so mark them SYSTEM

@@ -62,6 +62,7 @@
 #include "policies/running_stats.h"
 #include "policies/torch_runtime.h"
 #include "policies/training_log.h"
+#include "policies/training_sessions.h"
 
 namespace unipoint {
 namespace {
@@ -896,59 +897,42 @@ class Trainer {
     session_first_wall_time_s_ = wall_time_s_;
     const BuildInfo build = build_info();
     auto count = [](int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); };
-    const std::string layout = count(ranks_, "rank", "MPI ranks") + " x " +
-                               count(config_.threads, "simulation thread", "simulation threads") + ", " +
-                               count(config_.update_workers, "update worker", "update workers") + ", " +
-                               count(config_.learn_threads, "BLAS thread", "BLAS threads");
-    sessions_.push_back({{"first_iteration", iteration_}, {"end_iteration", iteration_},
-                         {"env_steps", 0}, {"wall_time_s", 0.0}, {"started_utc", utc_now_iso8601()},
-                         {"began", began}, {"git_commit", build.git_commit},
-                         {"build_type", build.build_type + ", " + build.compiler},
-                         {"machine", machine_description()}, {"layout", layout}});
+    TrainingSession s;
+    s.first_iteration = s.end_iteration = iteration_;
+    s.started_utc = utc_now_iso8601();
+    s.began = began;
+    s.git_commit = build.git_commit;
+    s.build_type = build.build_type + ", " + build.compiler;
+    s.machine = machine_description();
+    s.layout = count(ranks_, "rank", "MPI ranks") + " x " +
+               count(config_.threads, "simulation thread", "simulation threads") + ", " +
+               count(config_.update_workers, "update worker", "update workers") + ", " +
+               count(config_.learn_threads, "BLAS thread", "BLAS threads");
+    sessions_.push_back(std::move(s));
   }
 
   // The current session's row brought up to this iteration.
   void update_session() {
-    nlohmann::json& row = sessions_.back();
-    row["end_iteration"] = iteration_;
-    row["env_steps"] = env_steps_ - session_first_env_steps_;
-    row["wall_time_s"] = wall_time_s_ - session_first_wall_time_s_;
+    TrainingSession& s = sessions_.back();
+    s.end_iteration = iteration_;
+    s.env_steps = env_steps_ - session_first_env_steps_;
+    s.wall_time_s = wall_time_s_ - session_first_wall_time_s_;
   }
 
-  static std::vector<TrainingSession> sessions_for_card(const nlohmann::json& rows) {
-    std::vector<TrainingSession> out;
-    for (const nlohmann::json& r : rows) {
-      TrainingSession s;
-      s.first_iteration = r.at("first_iteration").get<int>();
-      s.end_iteration = r.at("end_iteration").get<int>();
-      s.env_steps = r.at("env_steps").get<std::int64_t>();
-      s.wall_time_s = r.at("wall_time_s").get<double>();
-      s.started_utc = r.value("started_utc", std::string());
-      s.began = r.at("began").get<std::string>();
-      s.git_commit = r.value("git_commit", std::string());
-      s.build_type = r.value("build_type", std::string());
-      s.machine = r.value("machine", std::string());
-      s.layout = r.value("layout", std::string());
-      out.push_back(std::move(s));
-    }
-    return out;
-  }
-
-  // A state from before sessions were recorded (session 19): one row for all its iterations,
-  // naming only what its policy.ckpt says of the build that last checkpointed it.
-  nlohmann::json sessions_before_they_were_recorded(const nlohmann::json& st) const {
-    nlohmann::json row = {{"first_iteration", 0}, {"end_iteration", st.at("iteration").get<int>()},
-                          {"env_steps", st.at("env_steps").get<std::int64_t>()},
-                          {"wall_time_s", st.at("wall_time_s").get<double>()},
-                          {"began", "not recorded (a state from before sessions were kept)"}};
+  // The sessions a resumed state lists, or for a state from before they were kept one row for
+  // all its iterations, with what its policy.ckpt says of the build that last checkpointed it.
+  std::vector<TrainingSession> earlier_sessions(const nlohmann::json& st) const {
+    if (st.contains("sessions")) return sessions_from_json(st.at("sessions").dump());
+    std::string commit, machine;
     try {
       const CheckpointMeta m = read_checkpoint_meta(options_.out_dir / kPolicyFile);
-      row["git_commit"] = "last checkpoint by " + m.git_commit;
-      row["machine"] = "last checkpoint on " + m.machine;
+      commit = m.git_commit;
+      machine = m.machine;
     } catch (const std::exception&) {
       // no readable policy.ckpt beside the state: the row says "not recorded"
     }
-    return nlohmann::json::array({row});
+    return {session_before_sessions_were_kept(st.at("iteration").get<int>(), st.at("env_steps").get<std::int64_t>(),
+                                              st.at("wall_time_s").get<double>(), commit, machine)};
   }
 
   CheckpointMeta checkpoint_meta() const {
@@ -997,7 +981,7 @@ class Trainer {
           {"privileged_stats", stats_to_json(privileged_stats_)},
       };
       if (!init_from_.is_null()) state["init_from"] = init_from_;
-      state["sessions"] = sessions_;
+      state["sessions"] = nlohmann::json::parse(sessions_to_json(sessions_));
       nlohmann::json envs = nlohmann::json::array();
       for (const std::string& s : per_rank) envs.push_back(nlohmann::json::parse(s));
       state["envs"] = envs;
@@ -1049,7 +1033,7 @@ class Trainer {
         card.initialized_from.push_back("`" + src->at("dir").get<std::string>() + "`" + what);
       }
       for (TerrainType t : kAllTerrainTypes) card.level_histograms.push_back(venv_->curriculum().level_histogram(t));
-      card.sessions = sessions_for_card(sessions_);
+      card.sessions = sessions_;
       write_training_card(options_.out_dir, card);
     }
     mpi::barrier();
@@ -1208,7 +1192,7 @@ class Trainer {
       iteration_ = st.at("iteration").get<int>();
       env_steps_ = st.at("env_steps").get<std::int64_t>();
       wall_time_s_ = st.at("wall_time_s").get<double>();
-      sessions_ = st.contains("sessions") ? st.at("sessions") : sessions_before_they_were_recorded(st);
+      sessions_ = earlier_sessions(st);
       // the adaptive schedule's rate is state; a fixed one is the configuration's
       if (config_.ppo.schedule == LearningRateSchedule::kAdaptive)
         learning_rate_ = st.at("learning_rate").get<double>();
@@ -1246,7 +1230,7 @@ class Trainer {
   std::int64_t env_steps_ = 0;
   double wall_time_s_ = 0;
   nlohmann::json init_from_;  // the warm start's source run (null: initialized from the seed)
-  nlohmann::json sessions_ = nlohmann::json::array();  // TrainingSession rows, this process's last
+  std::vector<TrainingSession> sessions_;  // oldest first; this process's is the last
   std::int64_t session_first_env_steps_ = 0;
   double session_first_wall_time_s_ = 0;
   inline static const nlohmann::json kNoSource;  // null: ends the walk over init_from_'s chain

@@ -76,6 +76,43 @@ TEST(TrainingCard, NoFinishedEpisodeSaysSo) {
   EXPECT_THAT(md, Not(HasSubstr("| nan |")));
 }
 
+TEST(TrainingCard, SessionsTableSaysWhatEachSessionTrainedAndWhatIsNotKnown) {
+  const auto dir = fresh_dir("card_sessions");
+  write_file_atomic(dir / "log.csv", kLog);
+  TrainingCard card;
+  write_training_card(dir, card);
+  EXPECT_THAT(read_file(dir / "training_card.md"), Not(HasSubstr("## Sessions")));  // none: no table
+  TrainingSession old_state;  // from before sessions were kept: no start time, no layout
+  old_state.end_iteration = 3;
+  old_state.env_steps = 300;
+  old_state.wall_time_s = 1.5;
+  old_state.began = "not recorded";
+  TrainingSession resumed;
+  resumed.first_iteration = 3;
+  resumed.end_iteration = 5;
+  resumed.env_steps = 200;
+  resumed.wall_time_s = 0.5;
+  resumed.started_utc = "2026-12-24T05:13:00Z";
+  resumed.began = "resumed, episodes replayed exactly";
+  resumed.git_commit = "e1639cc";
+  resumed.build_type = "Release, GNU 12.2.0";
+  resumed.machine = "AMD EPYC, 2 cores";
+  resumed.layout = "1 rank x 2 simulation threads, 2 update workers, 1 BLAS thread";
+  TrainingSession stopped_at_once = resumed;  // interrupted before its first iteration ended
+  stopped_at_once.first_iteration = stopped_at_once.end_iteration = 5;
+  stopped_at_once.env_steps = 0;
+  stopped_at_once.wall_time_s = 0;
+  card.sessions = {old_state, resumed, stopped_at_once};
+  write_training_card(dir, card);
+  const std::string md = read_file(dir / "training_card.md");
+  EXPECT_THAT(md, HasSubstr("| 0-2 | 300 | 0.00 h | 200 | not recorded | not recorded | not recorded | not recorded | "
+                            "not recorded | not recorded |"));
+  EXPECT_THAT(md, HasSubstr("| 3-4 | 200 | 0.00 h | 400 | 2026-12-24T05:13:00Z | resumed, episodes replayed exactly | "
+                            "e1639cc | Release, GNU 12.2.0 | AMD EPYC, 2 cores | 1 rank x 2 simulation threads, 2 "
+                            "update workers, 1 BLAS thread |"));
+  EXPECT_THAT(md, HasSubstr("| none (at 5) | 0 | 0.00 h | n/a |"));
+}
+
 struct Decoded {
   png_uint_32 width = 0, height = 0;
   std::vector<std::uint8_t> rgb;
