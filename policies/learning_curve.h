@@ -19,9 +19,9 @@ struct TrainingSession {
   std::int64_t env_steps = 0;                  // over all ranks, in this session
   double wall_time_s = 0;                      // this session's (the run's own total is the card's)
   std::string started_utc;                     // ISO 8601; empty: not recorded
-  std::string began;  // how it started: "from the seed", "warm start", "resumed", ...
+  std::string began;  // "from the seed", "warm start from `DIR`", "resumed, episodes replayed exactly", ...
   std::string git_commit, build_type, machine;
-  std::string layout;  // "1 rank x 2 threads, 2 update workers"
+  std::string layout;  // "1 rank x 2 simulation threads, 2 update workers, 1 BLAS thread"
 };
 
 struct TrainingCard {
