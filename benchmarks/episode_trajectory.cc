@@ -1,5 +1,8 @@
 #include "benchmarks/episode_trajectory.h"
 
+#include <cmath>
+#include <limits>
+
 #include "benchmarks/number_format.h"
 #include "core/atomic_file.h"
 
@@ -8,11 +11,21 @@ namespace unipoint {
 EpisodeObserver TrajectoryRecorder::observer() {
   rows_.clear();
   joint_names_.clear();
+  foot_names_.clear();
+  scene_.reset();
+  scene_mesh_ = nullptr;
   return [this](const EpisodeStepView& v) {
     const RobotState& s = v.env.state();
     const RobotAsset& robot = v.env.robot();
     if (joint_names_.empty()) {
       for (int dof : robot.driven_dofs) joint_names_.push_back(robot.model->dof_joint(dof).name);
+      foot_names_ = robot.config.feet;
+    }
+    // the clearance rays' own scene of this episode's tile: the recorder does not depend on
+    // whether the runner's grid was built with Embree (only sensors need it)
+    if (scene_mesh_ != &v.env.terrain()) {
+      scene_ = std::make_unique<EmbreeScene>(EmbreeDevice::shared(), v.env.terrain(), "trajectory terrain");
+      scene_mesh_ = &v.env.terrain();
     }
     TrajectoryRow r;
     r.time_s = s.time_s;
@@ -24,6 +37,18 @@ EpisodeObserver TrajectoryRecorder::observer() {
     r.joint_q_rad.resize(static_cast<Eigen::Index>(robot.driven_dofs.size()));
     for (std::size_t i = 0; i < robot.driven_dofs.size(); ++i)
       r.joint_q_rad(static_cast<Eigen::Index>(i)) = s.q(robot.driven_dofs[i]);
+    for (const FootState& foot : s.feet) {
+      const Eigen::Vector3d sole = foot.X_WF.translation();
+      Ray down;
+      down.origin_W = (sole + Eigen::Vector3d(0, 0, kSoleClearanceRayLift_m)).cast<float>();
+      down.dir_W = Eigen::Vector3f(0, 0, -1);
+      const RayHit hit = scene_->intersect(down);
+      r.sole_W.push_back(sole);
+      r.sole_clearance_m.push_back(hit.status == RayStatus::kHit
+                                       ? static_cast<double>(hit.distance) - kSoleClearanceRayLift_m
+                                       : std::numeric_limits<double>::quiet_NaN());
+      r.foot_contact.push_back(foot.contact ? 1 : 0);
+    }
     rows_.push_back(r);
   };
 }
@@ -33,6 +58,10 @@ std::string TrajectoryRecorder::csv() const {
       "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,"
       "command_yaw_rate_radps";
   for (const std::string& name : joint_names_) out += ",q_" + name + "_rad";
+  for (const std::string& foot : foot_names_) {
+    for (const char* column : {"_sole_x_m", "_sole_y_m", "_sole_z_m", "_clearance_m", "_contact"})
+      out += "," + foot + column;
+  }
   out += '\n';
   for (const TrajectoryRow& r : rows_) {
     const double values[] = {r.time_s,       r.base_W.x(),     r.base_W.y(),     r.base_W.z(),
@@ -45,6 +74,11 @@ std::string TrajectoryRecorder::csv() const {
       first = false;
     }
     for (Eigen::Index j = 0; j < r.joint_q_rad.size(); ++j) out += ',' + format_fixed(r.joint_q_rad(j), 6);
+    for (std::size_t f = 0; f < r.sole_W.size(); ++f) {
+      for (int k = 0; k < 3; ++k) out += ',' + format_fixed(r.sole_W[f](k), 6);
+      out += std::isnan(r.sole_clearance_m[f]) ? std::string(",nan") : ',' + format_fixed(r.sole_clearance_m[f], 6);
+      out += r.foot_contact[f] ? ",1" : ",0";
+    }
     out += '\n';
   }
   return out;

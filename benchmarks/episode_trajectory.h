@@ -3,9 +3,11 @@
 // world frame, the command the policy acted on and the angle of every driven joint. `unipoint
 // render --trajectory FILE.csv` writes it; it is how a walk that goes nowhere is told apart from
 // one that goes round in circles (the benchmark's distance is the progress along the track's +x
-// alone), and which joints a policy swings (session 9 found its start kick in the waist).
+// alone), which joints a policy swings (session 9 found its start kick in the waist), and how
+// high it lifts its feet over the terrain under them (session 20's clearance test).
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,19 +25,38 @@ struct TrajectoryRow {
   double yaw_rate_radps = 0;                              // world z angular velocity
   Eigen::Vector3d command = Eigen::Vector3d::Zero();     // v_x, v_y (heading frame), yaw rate
   Eigen::VectorXd joint_q_rad;                            // driven joints, in action order
+  // per foot, robot.yaml's feet order:
+  std::vector<Eigen::Vector3d> sole_W;     // sole centre (m)
+  // height of the sole centre over the terrain straight below it (m): a ray cast down into the
+  // tile's mesh from kSoleClearanceRayLift_m above the sole, so a sole pressed a few mm into the
+  // ground reads a small negative value; NaN where the ray finds no terrain (over a pit's void)
+  std::vector<double> sole_clearance_m;
+  std::vector<char> foot_contact;          // touched the terrain during the control step
 };
 
 class TrajectoryRecorder {
  public:
+  // How far above the sole the clearance ray starts (m): deeper than any contact penetration,
+  // lower than a step's riser, so it cannot start inside the terrain nor above an overhang.
+  static constexpr double kSoleClearanceRayLift_m = 0.05;
+
+  TrajectoryRecorder() = default;
+  // not copyable: observer() hands out `this`
+  TrajectoryRecorder(const TrajectoryRecorder&) = delete;
+  TrajectoryRecorder& operator=(const TrajectoryRecorder&) = delete;
+
   // An observer for EnvEpisodeRunner::run_observed: one row at each call, i.e. the state each
   // action was chosen in and, last, the state the episode ended in.
   EpisodeObserver observer();
   const std::vector<TrajectoryRow>& rows() const { return rows_; }
   // The driven joints' names, in action order (from the robot of the recorded episode).
   const std::vector<std::string>& joint_names() const { return joint_names_; }
+  // The feet's link names, robot.yaml's order.
+  const std::vector<std::string>& foot_names() const { return foot_names_; }
   // "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,
-  // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint; a row per step with 6
-  // decimals.
+  // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint, then per foot
+  // "<foot>_sole_x_m,<foot>_sole_y_m,<foot>_sole_z_m,<foot>_clearance_m,<foot>_contact"; a row per
+  // step with 6 decimals (contact 0 or 1, a clearance without terrain below "nan").
   std::string csv() const;
   // csv(), written atomically.
   void write_csv(const std::filesystem::path& path) const;
@@ -43,6 +64,10 @@ class TrajectoryRecorder {
  private:
   std::vector<TrajectoryRow> rows_;
   std::vector<std::string> joint_names_;
+  std::vector<std::string> foot_names_;
+  // the recorded episode's terrain, for the clearance rays (built at its first row)
+  const TerrainMesh* scene_mesh_ = nullptr;
+  std::unique_ptr<EmbreeScene> scene_;
 };
 
 }  // namespace unipoint

@@ -126,7 +126,8 @@ CommandRegistrar render_registrar(40, "render", [](CLI::App& app) {
   sub->add_option("--out", a->out, "Output FILE.mp4 or FILE.png");
   sub->add_option("--trajectory", a->trajectory,
                   "Also (or only) write the episode's path as CSV: a row per control step with the "
-                  "base position, yaw and velocity (world frame), the command and every driven joint's angle");
+                  "base position, yaw and velocity (world frame), the command, every driven joint's angle "
+                  "and each foot's sole position, clearance over the terrain below and contact");
   sub->callback([a] { run_render(*a); });
 });
 

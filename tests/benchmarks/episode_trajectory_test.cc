@@ -66,7 +66,9 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,", 0), 0u) << line;
   EXPECT_NE(line.find(",command_yaw_rate_radps,q_left_hip_pitch_joint_rad,"), std::string::npos) << line;
-  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11 + robot.num_actions() - 1) << line;
+  const int foot_columns = 5 * static_cast<int>(robot.config.feet.size());
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << line;
+  EXPECT_NE(line.find(",q_" + trajectory.joint_names().back() + "_rad," + robot.config.feet[0] + "_sole_x_m,"), std::string::npos) << line;
   std::size_t n = 0;
   while (std::getline(csv, line)) {
     last = line;
@@ -75,8 +77,50 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   EXPECT_EQ(n, rows.size());
   const std::size_t comma = last.find(',');
   EXPECT_NEAR(std::stod(last.substr(comma + 1)), rows.back().base_W.x(), 1e-6);
-  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 11 + robot.num_actions() - 1) << last;
-  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().joint_q_rad(robot.num_actions() - 1), 1e-6);
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << last;
+  EXPECT_EQ(last.substr(last.rfind(',') + 1), rows.back().foot_contact.back() ? "1" : "0");
+}
+
+// The soles and their clearance over the terrain below: on the flat run-up before the first
+// step of a stairs tile the ground is the spawn's surface height (TerrainMetadata::start.z), so
+// each clearance must equal the sole's height over it; at the start both feet stand on it.
+TEST(TrajectoryRecorder, SoleClearanceIsTheHeightOverTheGroundBelow) {
+  Protocol p = one_flat_episode();
+  p.terrains = {"stairs"};
+  EnvConfig env;
+  const auto shared = make_env_runner_shared(p, env);
+  EnvEpisodeRunner runner(shared, 0);
+  const EpisodeSpec spec = plan_episodes(p).front();
+  TrajectoryRecorder trajectory;
+  runner.run_observed(spec, trajectory.observer());
+  const RobotAsset robot = load_robot(default_robot_yaml());
+  ASSERT_EQ(trajectory.foot_names(), robot.config.feet);
+  ASSERT_EQ(robot.config.feet.size(), 2u);
+  const TerrainTile& tile = shared->tile_for(spec.key);
+  const StartPose start = tile.mesh->meta.start;
+  const auto& rows = trajectory.rows();
+  ASSERT_GT(rows.size(), 10u);
+  int on_run_up = 0, lifted = 0;
+  for (const TrajectoryRow& r : rows) {
+    ASSERT_EQ(r.sole_W.size(), 2u);
+    ASSERT_EQ(r.sole_clearance_m.size(), 2u);
+    ASSERT_EQ(r.foot_contact.size(), 2u);
+    for (std::size_t f = 0; f < 2; ++f) {
+      const Eigen::Vector3d& sole = r.sole_W[f];
+      if (std::abs(sole.x() - start.x) > 0.8 || std::abs(sole.y() - start.y) > 0.5) continue;
+      ++on_run_up;
+      ASSERT_NEAR(r.sole_clearance_m[f], sole.z() - start.z, 1e-4) << "t = " << r.time_s << ", foot " << f;
+      lifted += r.sole_clearance_m[f] > 0.01;
+    }
+  }
+  EXPECT_GT(on_run_up, 20);
+  EXPECT_GT(lifted, 0) << "the untrained network lifts a foot at some step";
+  // standing at the start: soles on the ground (within contact penetration), beside the base
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_NEAR(rows.front().sole_clearance_m[f], 0.0, 0.01) << "foot " << f;
+    EXPECT_NEAR(rows.front().sole_W[f].x(), rows.front().base_W.x(), 0.2) << "foot " << f;
+  }
+  EXPECT_GT(rows.front().sole_W[0].y(), rows.front().sole_W[1].y()) << "left foot on the left (+y)";
 }
 
 }  // namespace
