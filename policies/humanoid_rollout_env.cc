@@ -12,6 +12,7 @@ HumanoidRolloutEnv::HumanoidRolloutEnv(const VecEnvConfig& config, std::uint64_t
   robot_ = std::make_shared<const RobotAsset>(load_robot(robot_yaml));
   TerrainGridOptions go;
   go.seed = grid_seed;
+  go.level0_values = config.curriculum.level0_values;
   grid_ = std::make_shared<const TerrainGrid>(go);
   venv_ = std::make_unique<VecEnv>(robot_, grid_, config);
 }

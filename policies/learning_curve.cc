@@ -254,6 +254,20 @@ void write_training_card(const std::filesystem::path& dir, const TrainingCard& c
     for (int n : c.level_histograms[t]) md << " " << n << " |";
     md << "\n";
   }
+  if (!c.level0_values.empty()) {
+    // a reader comparing these levels with a benchmark's must know they are not the paper's
+    md << "\nThese are the training grid's own levels (`curriculum.level0_values`, not the paper's): "
+          "level 0 of";
+    bool first = true;
+    for (const DifficultyRange& r : paper_difficulty_ranges()) {
+      const auto it = c.level0_values.find(r.parameter);
+      if (it == c.level0_values.end()) continue;
+      md << (first ? " " : ", ") << r.parameter << " " << it->second << " (the paper's " << r.easy << ")";
+      first = false;
+    }
+    md << ", each rising uniformly to the paper's level 9; the other parameters have the paper's "
+          "levels. Benchmarks use the paper's levels.\n";
+  }
   if (!c.sessions.empty()) {
     md << "\n## Sessions: which process trained which iterations\n\n"
           "| iterations | environment steps | wall time | steps/s | started (UTC) | began | git commit | "

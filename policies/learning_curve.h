@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "terrains/difficulty_table.h"
+
 namespace unipoint {
 
 // One process's stretch of a run: the fresh start, and each --resume after it. A run trained over
@@ -38,6 +40,8 @@ struct TrainingCard {
   // generation, nearest first; empty for a run initialized from its seed
   std::vector<std::string> initialized_from;
   std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
+  // the training grid's own level 0 (curriculum.level0_values); empty: the paper's levels
+  LevelZeroValues level0_values;
   std::vector<TrainingSession> sessions;  // oldest first; none: the section is left out
 };
 

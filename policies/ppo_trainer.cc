@@ -1033,6 +1033,7 @@ class Trainer {
         card.initialized_from.push_back("`" + src->at("dir").get<std::string>() + "`" + what);
       }
       for (TerrainType t : kAllTerrainTypes) card.level_histograms.push_back(venv_->curriculum().level_histogram(t));
+      card.level0_values = config_.curriculum.level0_values;
       card.sessions = sessions_;
       write_training_card(options_.out_dir, card);
     }

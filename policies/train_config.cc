@@ -116,6 +116,21 @@ TrainConfig read_train_config(const ConfigNode& node) {
   if (auto n = r.child("curriculum")) {
     MapReader cr(*n);
     cr.read("max_initial_level", &c.curriculum.max_initial_level);
+    if (auto values = cr.child("level0_values")) {
+      if (!values->is_map() && !values->is_null())
+        values->fail("expected a map from difficulty parameter to its level-0 value, e.g. {step_height: 0.03}");
+      if (values->is_map()) {
+        for (const std::string& name : values->keys()) {
+          const double v = values->find(name)->as<double>();
+          try {
+            check_level_zero_values(LevelZeroValues{{name, v}});
+          } catch (const std::invalid_argument& e) {
+            values->fail_key(name, e.what());
+          }
+          c.curriculum.level0_values[name] = v;
+        }
+      }
+    }
     cr.finish();
     if (c.curriculum.max_initial_level < 0 || c.curriculum.max_initial_level >= kNumLevels)
       n->fail_key("max_initial_level", "expected a level in [0, 9]");

@@ -98,7 +98,7 @@ struct TrainConfig {
 // Reads {policy, seed, num_envs, threads, learn_threads, update_workers, update_chunk_samples,
 // iterations, checkpoint_every, keep_snapshot_every,
 // network: {log_std_mode, init_log_std, mean_head_init_scale, gait_clock}, ppo: {...}, env: {...read_env_config},
-// curriculum: {max_initial_level}}. Unknown keys are errors naming the file and key.
+// curriculum: {max_initial_level, level0_values}}. Unknown keys are errors naming the file and key.
 TrainConfig read_train_config(const ConfigNode& node);
 // The defaults of the unified recipe for `policy` (environment sensors follow the policy's inputs).
 TrainConfig default_train_config(NetworkKind policy);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/random_stream.h"
+#include "terrains/difficulty_table.h"
 #include "terrains/terrain_types.h"
 
 namespace unipoint {
@@ -23,6 +24,9 @@ struct CurriculumConfig {
   int max_initial_level = 0;          // initial levels are uniform in [0, max_initial_level]
   double demote_fraction = 0.5;       // "less than half the commanded distance"
   double min_command_distance_m = 0.05;  // below this the command counts as "stand still"
+  // The training grid's own level 0 of some difficulty parameters (LevelZeroValues); the levels
+  // the rule moves between are then that grid's. Empty: the paper's.
+  LevelZeroValues level0_values;
 };
 
 // What the curriculum needs from a finished episode (any ending: goal, fall, timeout).

@@ -1,5 +1,6 @@
 #include "terrains/difficulty_table.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace unipoint {
@@ -29,6 +30,39 @@ std::vector<DifficultyRange> difficulty_ranges(TerrainType type) {
     if (r.type == type) out.push_back(r);
   }
   return out;
+}
+
+std::vector<DifficultyRange> difficulty_ranges(TerrainType type, const LevelZeroValues& level0) {
+  std::vector<DifficultyRange> out = difficulty_ranges(type);
+  for (DifficultyRange& r : out) {
+    const auto it = level0.find(r.parameter);
+    if (it == level0.end()) continue;
+    const double easy = it->second;
+    const std::string what = std::string(r.parameter) + ": level-0 value " + std::to_string(easy);
+    if (!(std::isfinite(easy) && easy > 0)) throw std::invalid_argument(what + ": expected a positive value");
+    // easier lies on the far side of level 9's value from where the paper's level 0 does
+    if (!((r.hard - easy) * (r.hard - r.easy) > 0)) {
+      throw std::invalid_argument(what + ": expected a value on the easy side of level 9's " +
+                                  std::to_string(r.hard) + " (the paper's level 0 is " +
+                                  std::to_string(r.easy) + ")");
+    }
+    r.easy = easy;
+  }
+  return out;
+}
+
+void check_level_zero_values(const LevelZeroValues& level0) {
+  std::string names;
+  for (const DifficultyRange& r : kRanges) names += (names.empty() ? "" : ", ") + std::string(r.parameter);
+  for (const auto& [name, value] : level0) {
+    bool known = false;
+    for (const DifficultyRange& r : kRanges) {
+      if (r.parameter != name) continue;
+      known = true;
+      (void)difficulty_ranges(r.type, LevelZeroValues{{name, value}});
+    }
+    if (!known) throw std::invalid_argument(name + ": no such difficulty parameter; expected one of " + names);
+  }
 }
 
 double level_value(const DifficultyRange& range, int level) {

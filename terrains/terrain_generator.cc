@@ -96,10 +96,10 @@ TerrainParams params_with_difficulty(TerrainType type, std::span<const double> v
   return params;
 }
 
-TerrainParams params_for_level(TerrainType type, int level) {
+TerrainParams params_for_level(TerrainType type, int level, const LevelZeroValues& level0) {
   check_level(level);
   std::vector<double> values;
-  for (const DifficultyRange& r : difficulty_ranges(type)) values.push_back(level_value(r, level));
+  for (const DifficultyRange& r : difficulty_ranges(type, level0)) values.push_back(level_value(r, level));
   return params_with_difficulty(type, values);
 }
 
@@ -126,8 +126,8 @@ TerrainMesh generate_tile(const TerrainParams& params, std::uint64_t seed, int l
 }
 
 TerrainMesh generate_level_tile(TerrainType type, int level, std::uint64_t seed,
-                                const TrackLayout& layout) {
-  return generate_tile(params_for_level(type, level), seed, level, layout);
+                                const TrackLayout& layout, const LevelZeroValues& level0) {
+  return generate_tile(params_for_level(type, level, level0), seed, level, layout);
 }
 
 }  // namespace unipoint

@@ -10,6 +10,7 @@
 
 #include "terrains/barrier.h"
 #include "terrains/beam.h"
+#include "terrains/difficulty_table.h"
 #include "terrains/discrete.h"
 #include "terrains/gap.h"
 #include "terrains/platform.h"
@@ -32,8 +33,9 @@ std::vector<double> difficulty_values(const TerrainParams& params);
 // Default geometry of `type` with its difficulty parameters set to `values` (in table order).
 // Throws std::runtime_error when the count is wrong or a value is not positive.
 TerrainParams params_with_difficulty(TerrainType type, std::span<const double> values);
-// The paper's level: every difficulty parameter at easy + (hard - easy) * level / 9.
-TerrainParams params_for_level(TerrainType type, int level);
+// The paper's level: every difficulty parameter at easy + (hard - easy) * level / 9; with
+// `level0`, the easy end of the parameters it names is its value (difficulty_table.h).
+TerrainParams params_for_level(TerrainType type, int level, const LevelZeroValues& level0 = {});
 
 // The tile of `params`. `seed` picks the random layout (only `discrete` has one; the same seed
 // gives the same layout at every level, so levels differ only in difficulty); `level` is stored
@@ -41,8 +43,8 @@ TerrainParams params_for_level(TerrainType type, int level);
 // The mesh is validated before it is returned.
 TerrainMesh generate_tile(const TerrainParams& params, std::uint64_t seed, int level = -1,
                           const TrackLayout& layout = {});
-// generate_tile(params_for_level(type, level), seed, level, layout).
+// generate_tile(params_for_level(type, level, level0), seed, level, layout).
 TerrainMesh generate_level_tile(TerrainType type, int level, std::uint64_t seed,
-                                const TrackLayout& layout = {});
+                                const TrackLayout& layout = {}, const LevelZeroValues& level0 = {});
 
 }  // namespace unipoint

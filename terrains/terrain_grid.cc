@@ -23,6 +23,7 @@ TerrainTile make_terrain_tile(TerrainMesh mesh, const std::string& what) {
 }
 
 TerrainGrid::TerrainGrid(const TerrainGridOptions& options) : options_(options) {
+  check_level_zero_values(options_.level0_values);  // an unknown name fails before any tile is made
   if (options_.build_embree && !options_.device) options_.device = EmbreeDevice::shared();
   const std::int64_t embree_before =
       options_.build_embree ? options_.device->allocated_bytes() : 0;
@@ -35,7 +36,7 @@ TerrainGrid::TerrainGrid(const TerrainGridOptions& options) : options_(options) 
           std::string(terrain_type_name(type)) + " level " + std::to_string(level);
       auto t0 = std::chrono::steady_clock::now();
       t.mesh = std::make_shared<const TerrainMesh>(
-          generate_level_tile(type, level, options_.seed, options_.layout));
+          generate_level_tile(type, level, options_.seed, options_.layout, options_.level0_values));
       t.generate_s = seconds_since(t0);
       if (options_.build_bullet) {
         t0 = std::chrono::steady_clock::now();

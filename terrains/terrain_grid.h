@@ -31,6 +31,9 @@ TerrainTile make_terrain_tile(TerrainMesh mesh, const std::string& what = "terra
 struct TerrainGridOptions {
   std::uint64_t seed = 0;
   TrackLayout layout;
+  // a training grid's own level 0 for some difficulty parameters (difficulty_table.h); empty:
+  // the paper's levels, as every evaluation uses
+  LevelZeroValues level0_values;
   bool build_bullet = true;
   bool build_embree = true;
   std::shared_ptr<EmbreeDevice> device;  // null: EmbreeDevice::shared()

@@ -74,6 +74,24 @@ TEST(TrainingCard, NoFinishedEpisodeSaysSo) {
                             "n/a (no episode ended) |"));
   EXPECT_THAT(md, HasSubstr("| episodes ended in the last 1 iterations | 0 |"));
   EXPECT_THAT(md, Not(HasSubstr("| nan |")));
+  EXPECT_THAT(md, Not(HasSubstr("training grid's own levels"))) << "the paper's levels say nothing";
+}
+
+// A run on a grid with its own level 0 says so beside its level histogram, parameter by
+// parameter with the paper's value, in the table's order.
+TEST(TrainingCard, OwnLevelZeroIsNamedBesideTheLevels) {
+  const auto dir = fresh_dir("card_level0");
+  write_file_atomic(dir / "log.csv",
+                    "iteration,env_steps,episodes,mean_episode_return,mean_episode_length_s,"
+                    "success_rate,fall_rate,mean_level,train_steps_per_s\n"
+                    "1,100,0,nan,nan,nan,nan,0,1000\n");
+  TrainingCard card;
+  card.level0_values = {{"barrier_height", 0.05}, {"step_height", 0.03}};
+  write_training_card(dir, card);
+  const std::string md = read_file(dir / "training_card.md");
+  EXPECT_THAT(md, HasSubstr("training grid's own levels (`curriculum.level0_values`, not the paper's): level 0 of "
+                            "step_height 0.03 (the paper's 0.1), barrier_height 0.05 (the paper's 0.25), each "
+                            "rising uniformly to the paper's level 9"));
 }
 
 TEST(TrainingCard, SessionsTableSaysWhatEachSessionTrainedAndWhatIsNotKnown) {

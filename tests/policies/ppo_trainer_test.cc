@@ -145,6 +145,20 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   const std::string both = message("learn_threads: 2\nupdate_workers: 2\n");
   EXPECT_NE(both.find("update_workers"), std::string::npos) << both;
   EXPECT_NE(both.find("learn_threads: 1"), std::string::npos) << both;
+  // the training grid's own level 0: read by parameter name; an unknown name or a value at the
+  // hard end fails naming the key
+  const TrainConfig easier = read_train_config(
+      ConfigNode::parse("curriculum:\n  level0_values:\n    step_height: 0.03\n    barrier_height: 0.05\n", "t"));
+  EXPECT_EQ(easier.curriculum.level0_values, (LevelZeroValues{{"barrier_height", 0.05}, {"step_height", 0.03}}));
+  EXPECT_TRUE(read_train_config(ConfigNode::parse("num_envs: 3\n", "t")).curriculum.level0_values.empty());
+  const std::string unknown = message("curriculum:\n  level0_values:\n    stair_height: 0.03\n");
+  EXPECT_EQ(unknown.find("train.yaml:3"), 0u) << unknown;
+  EXPECT_NE(unknown.find("stair_height"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("step_height"), std::string::npos) << unknown;
+  const std::string hard = message("curriculum:\n  level0_values:\n    step_height: 0.4\n");
+  EXPECT_NE(hard.find("step_height"), std::string::npos) << hard;
+  EXPECT_NE(hard.find("easy side"), std::string::npos) << hard;
+  EXPECT_NE(message("curriculum:\n  level0_values: 0.03\n").find("level0_values"), std::string::npos);
 }
 
 TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -69,6 +70,39 @@ TEST(TerrainTypes, NamesRoundTripAndUnknownNamesAreErrors) {
     EXPECT_STREQ(e.what(), "unknown terrain type 'lava' (expected one of stairs, platform, gap, "
                            "slope, discrete, beam, stones, barrier)");
   }
+}
+
+// A training grid's own level 0 (LevelZeroValues): the named parameter's levels run uniformly
+// from it to the paper's hard end; the other parameters keep the paper's levels.
+TEST(DifficultyTable, LevelZeroValuesMoveOnlyTheEasyEndOfTheirParameter) {
+  const DifficultyRange stairs = difficulty_ranges(TerrainType::kStairs, {{"step_height", 0.03}}).at(0);
+  EXPECT_DOUBLE_EQ(level_value(stairs, 0), 0.03);
+  EXPECT_DOUBLE_EQ(level_value(stairs, 9), 0.30);
+  EXPECT_NEAR(level_value(stairs, 3), 0.03 + 0.27 * 3 / 9, 1e-12);  // 0.12: the paper's level 1 is 0.122
+  EXPECT_DOUBLE_EQ(level_value(difficulty_ranges(TerrainType::kGap, {{"step_height", 0.03}}).at(0), 0), 0.20);
+  // stones: one of its two parameters moved, the other the paper's
+  const auto stones = difficulty_ranges(TerrainType::kStones, {{"stone_size", 0.8}});
+  EXPECT_DOUBLE_EQ(level_value(stones.at(0), 0), 0.8);
+  EXPECT_DOUBLE_EQ(level_value(stones.at(1), 0), 0.10);
+  // a wider beam is easier (its width shrinks with the level); one narrower than level 9's is not
+  EXPECT_DOUBLE_EQ(level_value(difficulty_ranges(TerrainType::kBeam, {{"beam_width", 0.7}}).at(0), 0), 0.7);
+  auto message = [](const LevelZeroValues& v) {
+    try {
+      check_level_zero_values(v);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message({{"step_height", 0.03}, {"beam_width", 0.7}}), "no error");
+  const std::string unknown = message({{"stair_height", 0.03}});
+  EXPECT_NE(unknown.find("stair_height"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("step_height"), std::string::npos) << unknown;  // the valid names
+  EXPECT_NE(message({{"beam_width", 0.2}}).find("beam_width"), std::string::npos);
+  EXPECT_NE(message({{"step_height", 0.30}}).find("easy side"), std::string::npos) << "level 0 = level 9";
+  EXPECT_NE(message({{"step_height", 0.5}}).find("easy side"), std::string::npos);
+  EXPECT_NE(message({{"step_height", -0.01}}).find("positive"), std::string::npos);
+  EXPECT_NE(message({{"step_height", std::nan("")}}).find("positive"), std::string::npos);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "terrains/difficulty_table.h"
 
 namespace unipoint {
@@ -57,6 +59,36 @@ TEST(TerrainGrid, CanSkipBulletAndEmbree) {
   EXPECT_TRUE(grid.tile(TerrainType::kStairs, 0).mesh);
   EXPECT_FALSE(grid.tile(TerrainType::kStairs, 0).bullet);
   EXPECT_FALSE(grid.tile(TerrainType::kStairs, 0).embree);
+}
+
+// A grid with its own level 0 for the step height: the stairs tiles are built to it (the first
+// step's top 3 cm over the run-up at level 0, the paper's 30 cm steps at level 9), every other
+// type is the paper's, and an unknown parameter fails before any tile is made.
+TEST(TerrainGrid, LevelZeroValuesBuildTheirOwnLevels) {
+  TerrainGridOptions options;
+  options.seed = 5;
+  options.build_bullet = options.build_embree = false;
+  options.level0_values = {{"step_height", 0.03}};
+  const TerrainGrid grid(options);
+  const auto lowest_rise = [](const TerrainMesh& m) {  // smallest vertex height above the run-up
+    double lowest = 1e9;
+    for (std::size_t i = 2; i < m.vertices.size(); i += 3) {
+      const double rise = m.vertices[i] - m.meta.start.z;
+      if (rise > 1e-6) lowest = std::min(lowest, rise);
+    }
+    return lowest;
+  };
+  const TerrainMesh& stairs0 = *grid.tile(TerrainType::kStairs, 0).mesh;
+  EXPECT_NEAR(stairs0.meta.difficulty_value("step_height"), 0.03, 1e-12);
+  EXPECT_NEAR(lowest_rise(stairs0), 0.03, 1e-5);
+  EXPECT_NEAR(grid.tile(TerrainType::kStairs, 9).mesh->meta.difficulty_value("step_height"), 0.30, 1e-12);
+  const TerrainMesh paper0 = generate_level_tile(TerrainType::kStairs, 0, 5);
+  EXPECT_NEAR(lowest_rise(paper0), 0.10, 1e-5);
+  // the other types: the paper's tiles, vertex for vertex
+  EXPECT_EQ(grid.tile(TerrainType::kPlatform, 0).mesh->vertices,
+            generate_level_tile(TerrainType::kPlatform, 0, 5).vertices);
+  options.level0_values = {{"stair_height", 0.03}};
+  EXPECT_THROW(TerrainGrid{options}, std::invalid_argument);
 }
 
 }  // namespace
