@@ -145,14 +145,24 @@ std::vector<Measured> measure(const ExactSetting& s, const TerrainMesh& mesh,
       }
       break;
     }
-    case TerrainType::kDiscrete:
-      ADD_FAILURE() << "no real-world setting on discrete terrain";
+    case TerrainType::kDiscrete: {
+      // every box has the stated height: the highest point of the track over the ground, on a
+      // 2 cm grid (box tops are flat and at least 20 cm wide)
+      double highest = -INFINITY;
+      for (double y = -1.0; y <= 1.0; y += 0.02) {
+        for (double x = x_min; x < x_min + x_len; x += 0.02) highest = std::max(highest, height_at(scene, x, y));
+      }
+      out.push_back({"box height", highest - height_at(scene, mesh.meta.start.x, 0), s.values[0], 1e-3});
       break;
+    }
   }
   return out;
 }
 
-void check_protocol_tiles(const std::string& protocol_name, std::size_t expected_settings) {
+// `max_relative_error` tightens each tolerance to that share of the stated value (low obstacles,
+// where a 1 cm tolerance would be a third of a 3 cm step).
+void check_protocol_tiles(const std::string& protocol_name, std::size_t expected_settings,
+                          double max_relative_error = INFINITY) {
   const Protocol p = load_protocol(protocol_name);
   ASSERT_EQ(p.settings.size(), expected_settings) << protocol_name;
   const auto device = EmbreeDevice::shared();
@@ -165,7 +175,7 @@ void check_protocol_tiles(const std::string& protocol_name, std::size_t expected
     const auto measured = measure(s, mesh, scene);
     EXPECT_FALSE(measured.empty());
     for (const Measured& m : measured) {
-      EXPECT_NEAR(m.value, m.expected, m.tolerance) << m.what;
+      EXPECT_NEAR(m.value, m.expected, std::min(m.tolerance, max_relative_error * std::abs(m.expected))) << m.what;
     }
   }
 }
@@ -176,6 +186,10 @@ TEST(ExactSetting, RealworldTilesHaveTheirStatedDimensionsByRayCast) {
 
 TEST(ExactSetting, OcclusionTilesHaveTheirStatedDimensionsByRayCast) {
   check_protocol_tiles("occlusion", 2);
+}
+
+TEST(ExactSetting, LowObstacleTilesHaveTheirStatedDimensionsByRayCast) {
+  check_protocol_tiles("low_obstacles", 10, 0.1);
 }
 
 // The flat track (benchmarks/protocols/flat.yaml) has nothing to step over: along the axis and
