@@ -12,20 +12,12 @@ EpisodeObserver TrajectoryRecorder::observer() {
   rows_.clear();
   joint_names_.clear();
   foot_names_.clear();
-  scene_.reset();
-  scene_mesh_ = nullptr;
   return [this](const EpisodeStepView& v) {
     const RobotState& s = v.env.state();
     const RobotAsset& robot = v.env.robot();
     if (joint_names_.empty()) {
       for (int dof : robot.driven_dofs) joint_names_.push_back(robot.model->dof_joint(dof).name);
       foot_names_ = robot.config.feet;
-    }
-    // the clearance rays' own scene of this episode's tile: the recorder does not depend on
-    // whether the runner's grid was built with Embree (only sensors need it)
-    if (scene_mesh_ != &v.env.terrain()) {
-      scene_ = std::make_unique<EmbreeScene>(EmbreeDevice::shared(), v.env.terrain(), "trajectory terrain");
-      scene_mesh_ = &v.env.terrain();
     }
     TrajectoryRow r;
     r.time_s = s.time_s;
@@ -42,7 +34,7 @@ EpisodeObserver TrajectoryRecorder::observer() {
       Ray down;
       down.origin_W = (sole + Eigen::Vector3d(0, 0, kSoleClearanceRayLift_m)).cast<float>();
       down.dir_W = Eigen::Vector3f(0, 0, -1);
-      const RayHit hit = scene_->intersect(down);
+      const RayHit hit = v.env.terrain_scene().intersect(down);
       r.sole_W.push_back(sole);
       r.sole_clearance_m.push_back(hit.status == RayStatus::kHit
                                        ? static_cast<double>(hit.distance) - kSoleClearanceRayLift_m

@@ -7,7 +7,6 @@
 // high it lifts its feet over the terrain under them (session 20's clearance test).
 
 #include <filesystem>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -65,9 +64,6 @@ class TrajectoryRecorder {
   std::vector<TrajectoryRow> rows_;
   std::vector<std::string> joint_names_;
   std::vector<std::string> foot_names_;
-  // the recorded episode's terrain, for the clearance rays (built at its first row)
-  const TerrainMesh* scene_mesh_ = nullptr;
-  std::unique_ptr<EmbreeScene> scene_;
 };
 
 }  // namespace unipoint

@@ -72,6 +72,8 @@ class Env {
   const RobotState& state() const { return state_; }
   const EpisodeStats& stats() const { return stats_; }
   const TerrainMesh& terrain() const { return *tile_.mesh; }
+  // The tile's ray-cast scene (every Env has one: its terrain scans cast into it).
+  const RayScene& terrain_scene() const { return *tile_.embree; }
   const RobotAsset& robot() const { return *robot_; }
   const EnvConfig& config() const { return config_; }
   Eigen::Vector3d command() const { return command_; }
