@@ -40,6 +40,7 @@ EpisodeObserver TrajectoryRecorder::observer() {
                                        ? static_cast<double>(hit.distance) - kSoleClearanceRayLift_m
                                        : std::numeric_limits<double>::quiet_NaN());
       r.foot_contact.push_back(foot.contact ? 1 : 0);
+      r.contact_force_W.push_back(foot.contact_force_W);
     }
     rows_.push_back(r);
   };
@@ -51,7 +52,8 @@ std::string TrajectoryRecorder::csv() const {
       "command_yaw_rate_radps";
   for (const std::string& name : joint_names_) out += ",q_" + name + "_rad";
   for (const std::string& foot : foot_names_) {
-    for (const char* column : {"_sole_x_m", "_sole_y_m", "_sole_z_m", "_clearance_m", "_contact"})
+    for (const char* column : {"_sole_x_m", "_sole_y_m", "_sole_z_m", "_clearance_m", "_contact",
+                               "_force_x_n", "_force_y_n", "_force_z_n"})
       out += "," + foot + column;
   }
   out += '\n';
@@ -70,6 +72,7 @@ std::string TrajectoryRecorder::csv() const {
       for (int k = 0; k < 3; ++k) out += ',' + format_fixed(r.sole_W[f](k), 6);
       out += std::isnan(r.sole_clearance_m[f]) ? std::string(",nan") : ',' + format_fixed(r.sole_clearance_m[f], 6);
       out += r.foot_contact[f] ? ",1" : ",0";
+      for (int k = 0; k < 3; ++k) out += ',' + format_fixed(r.contact_force_W[f](k), 6);
     }
     out += '\n';
   }

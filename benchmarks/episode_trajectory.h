@@ -4,7 +4,8 @@
 // render --trajectory FILE.csv` writes it; it is how a walk that goes nowhere is told apart from
 // one that goes round in circles (the benchmark's distance is the progress along the track's +x
 // alone), which joints a policy swings (session 9 found its start kick in the waist), and how
-// high it lifts its feet over the terrain under them (session 20's clearance test).
+// high it lifts its feet over the terrain under them (session 20's clearance test) and which way
+// the terrain pushes them (session 21: toes against a riser).
 
 #include <filesystem>
 #include <string>
@@ -31,6 +32,9 @@ struct TrajectoryRow {
   // ground reads a small negative value; NaN where the ray finds no terrain (over a pit's void)
   std::vector<double> sole_clearance_m;
   std::vector<char> foot_contact;          // touched the terrain during the control step
+  // the terrain's normal forces on the foot, mean over the control step (N; FootState's
+  // contact_force_W): vertical on level ground, horizontal against a riser (feet_stumble)
+  std::vector<Eigen::Vector3d> contact_force_W;
 };
 
 class TrajectoryRecorder {
@@ -54,8 +58,9 @@ class TrajectoryRecorder {
   const std::vector<std::string>& foot_names() const { return foot_names_; }
   // "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,
   // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint, then per foot
-  // "<foot>_sole_x_m,<foot>_sole_y_m,<foot>_sole_z_m,<foot>_clearance_m,<foot>_contact"; a row per
-  // step with 6 decimals (contact 0 or 1, a clearance without terrain below "nan").
+  // "<foot>_sole_x_m,<foot>_sole_y_m,<foot>_sole_z_m,<foot>_clearance_m,<foot>_contact,
+  // <foot>_force_x_n,<foot>_force_y_n,<foot>_force_z_n"; a row per step with 6 decimals (contact
+  // 0 or 1, a clearance without terrain below "nan").
   std::string csv() const;
   // csv(), written atomically.
   void write_csv(const std::filesystem::path& path) const;

@@ -236,6 +236,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   action_ = prev_action_ = prev_prev_action_ = Eigen::VectorXd::Zero(na);
   last_unclipped_tau_ = Eigen::VectorXd::Zero(na);
   contact_force_sum_.assign(a.foot_bodies.size(), 0.0);
+  contact_force_vector_sum_.assign(a.foot_bodies.size(), Eigen::Vector3d::Zero());
   state_ = RobotState{};
   state_.body_contact.assign(static_cast<std::size_t>(nbodies), 0);
   state_.feet.assign(a.foot_bodies.size(), FootState{});
@@ -314,18 +315,25 @@ void Env::physics_substep() {
     const int body = sim_->body_of(terrain0 ? o1 : o0);
     if (body < 0) continue;
     double impulse = 0.0;
+    // Bullet's normal points from body B to body A, so the impulse on A is +normal x impulse
+    Eigen::Vector3d impulse_on_robot_W = Eigen::Vector3d::Zero();
+    const double toward_robot = terrain1 ? 1.0 : -1.0;
     bool touching = false;
     for (int p = 0; p < man->getNumContacts(); ++p) {
       const btManifoldPoint& pt = man->getContactPoint(p);
       if (pt.getDistance() <= kContactDistance_m) {
         touching = true;
         impulse += pt.getAppliedImpulse();
+        const btVector3& n = pt.m_normalWorldOnB;
+        impulse_on_robot_W += toward_robot * pt.getAppliedImpulse() * Eigen::Vector3d(n.x(), n.y(), n.z());
       }
     }
     if (!touching) continue;
     state_.body_contact[static_cast<std::size_t>(body)] = 1;
     for (std::size_t f = 0; f < a.foot_bodies.size(); ++f) {
-      if (a.foot_bodies[f] == body) contact_force_sum_[f] += impulse / config_.physics_dt_s;
+      if (a.foot_bodies[f] != body) continue;
+      contact_force_sum_[f] += impulse / config_.physics_dt_s;
+      contact_force_vector_sum_[f] += impulse_on_robot_W / config_.physics_dt_s;
     }
   }
 
@@ -376,6 +384,7 @@ StepResult Env::step(const Eigen::VectorXd& action) {
                                                 a.default_action_q, q_min_, q_max_));
   std::fill(state_.body_contact.begin(), state_.body_contact.end(), 0);
   std::fill(contact_force_sum_.begin(), contact_force_sum_.end(), 0.0);
+  std::fill(contact_force_vector_sum_.begin(), contact_force_vector_sum_.end(), Eigen::Vector3d::Zero());
   for (std::size_t f = 0; f < state_.feet.size(); ++f) {
     prev_sole_velocity_W_[f] = state_.feet[f].velocity_W;
   }
@@ -398,6 +407,7 @@ StepResult Env::step(const Eigen::VectorXd& action) {
     foot.contact_time_s = foot.contact ? foot.contact_time_s + config_.control_dt_s() : 0.0;
     foot.air_time_s = foot.contact ? 0.0 : foot.air_time_s + config_.control_dt_s();
     foot.normal_force_n = contact_force_sum_[f] / config_.substeps;
+    foot.contact_force_W = contact_force_vector_sum_[f] / config_.substeps;
     // The foot-impact reward's a_f is the sole's mean acceleration over the control step, the
     // rate at which every reward term is evaluated. A 5 ms second difference would resolve a rigid
     // landing into one substep (a foot stopping from 0.5 m/s reads 100 m/s^2, over the 60 m/s^2
@@ -528,6 +538,7 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
     fi.acceleration_mps2 = f.acceleration_mps2;
     fi.contact_time_s = f.contact_time_s;
     fi.air_time_s = f.air_time_s;
+    fi.contact_force_W = f.contact_force_W;
     if (f.contact && config_.rewards.foot_sole_scan) {
       scan_sole(*tile_.embree, f.X_WF, sole_cfg, &fi.sole_deviation_m, &scan_rays_, &scan_hits_);
     }

@@ -137,6 +137,7 @@ class Env {
   std::vector<int> deviation_actions_;
   Eigen::VectorXd deviation_scales_;
   std::vector<double> contact_force_sum_;
+  std::vector<Eigen::Vector3d> contact_force_vector_sum_;  // per foot, on the foot, world frame
   Eigen::VectorXd last_unclipped_tau_;
   Eigen::VectorXd action_, prev_action_, prev_prev_action_;
   std::vector<Eigen::VectorXf> proprio_history_;  // kProprioHistory frames, oldest first

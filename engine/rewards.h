@@ -59,16 +59,24 @@ enum class RewardTerm : int {
   // every episode by swinging the waist to a 1.3 rad yaw target in 0.2 s, whose reaction turned
   // the pelvis -0.67 rad.
   kJointDeviation,
+  // Not in the paper's table (weight 0 by default; a penalty): legged_gym's feet_stumble. 1 when
+  // a foot's contact force is more horizontal than stumble_force_ratio x its vertical part (a
+  // toe against a riser or a box's side), else 0. Why: every blind run of session 20 fell at
+  // the paper's 10 cm steps the same way: both toes against the first riser, the soles pinned
+  // at one x while the base went on over them; no other term says a foot is blocked.
+  kFeetStumble,
 };
-inline constexpr int kNumRewardTerms = 18;
+inline constexpr int kNumRewardTerms = 19;
 // The paper's names ("lin_vel_xy", ..., "illegal_contact"), then "feet_air_time",
-// "gait_contact", "gait_joint_reference" and "joint_deviation": the CSV column names of every log.
+// "gait_contact", "gait_joint_reference", "joint_deviation" and "feet_stumble": the CSV column
+// names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
   std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
-                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0, 0.0};
+                                                -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0, 0.0,
+                                                0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   // The yaw-rate term compares the command with the base's yaw rate averaged over this window
@@ -93,6 +101,11 @@ struct RewardParams {
   double gait_stance_fraction = 0.6;   // of the period each foot is meant to be down (0.5, 1)
   double gait_min_command_mps = 0.1;   // at or below: both feet down (standing)
   double gait_knee_amplitude_rad = 0.5;  // the swing reference's knee bend at mid-swing
+  // feet_stumble: a foot stumbles when |F_xy| > ratio x |F_z| of its contact normal force. 2 is
+  // a face steeper than 63 degrees, which no walkable surface of the paper's levels is (the
+  // steepest slope, rise/run 0.60 at level 9, is 31 degrees). legged_gym takes 5 on the whole
+  // contact force, whose horizontal part also holds friction of up to mu |F_z|; ours has none.
+  double stumble_force_ratio = 2.0;
   // gait_contact and gait_joint_reference are scaled by min(1, episode time / gait_ramp_s), so the
   // schedule asks for its first swing gradually (0: in full from the first step). Why: the clock
   // starts every episode at phase 0, where the right foot's swing begins 0.08 s later (a 0.8 s
@@ -132,6 +145,7 @@ struct FootRewardInputs {
   double acceleration_mps2 = 0.0;    // |a| of the foot
   double contact_time_s = 0.0;       // since this stance began (0 in the air)
   double air_time_s = 0.0;           // since this swing began (0 in stance)
+  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();  // N, normal forces on the foot
   std::vector<double> sole_deviation_m;  // per sole ray: terrain minus sole plane; NaN = no hit
 };
 

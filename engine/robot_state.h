@@ -17,6 +17,10 @@ struct FootState {
   double contact_time_s = 0.0;     // control steps in contact since this stance began, s
   double air_time_s = 0.0;         // control steps without contact since this swing began, s
   double normal_force_n = 0.0;     // mean contact normal force over the control step
+  // The same normal forces as a vector on the foot (world frame, N), mean over the control step:
+  // vertical on level ground, tilted with the face it presses on (a riser: horizontal). Friction
+  // is not in it, so its direction is the geometry's, not the gait's.
+  Eigen::Vector3d contact_force_W = Eigen::Vector3d::Zero();
 };
 
 struct RobotState {

@@ -66,7 +66,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,", 0), 0u) << line;
   EXPECT_NE(line.find(",command_yaw_rate_radps,q_left_hip_pitch_joint_rad,"), std::string::npos) << line;
-  const int foot_columns = 5 * static_cast<int>(robot.config.feet.size());
+  const int foot_columns = 8 * static_cast<int>(robot.config.feet.size());
   EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << line;
   EXPECT_NE(line.find(",q_" + trajectory.joint_names().back() + "_rad," + robot.config.feet[0] + "_sole_x_m,"), std::string::npos) << line;
   std::size_t n = 0;
@@ -78,7 +78,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   const std::size_t comma = last.find(',');
   EXPECT_NEAR(std::stod(last.substr(comma + 1)), rows.back().base_W.x(), 1e-6);
   EXPECT_EQ(std::count(last.begin(), last.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << last;
-  EXPECT_EQ(last.substr(last.rfind(',') + 1), rows.back().foot_contact.back() ? "1" : "0");
+  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().contact_force_W.back().z(), 1e-6);
 }
 
 // The soles and their clearance over the terrain below: on the flat run-up before the first
@@ -100,21 +100,34 @@ TEST(TrajectoryRecorder, SoleClearanceIsTheHeightOverTheGroundBelow) {
   const StartPose start = tile.mesh->meta.start;
   const auto& rows = trajectory.rows();
   ASSERT_GT(rows.size(), 10u);
-  int on_run_up = 0, lifted = 0;
+  int on_run_up = 0, lifted = 0, loaded = 0;
   for (const TrajectoryRow& r : rows) {
     ASSERT_EQ(r.sole_W.size(), 2u);
     ASSERT_EQ(r.sole_clearance_m.size(), 2u);
     ASSERT_EQ(r.foot_contact.size(), 2u);
+    ASSERT_EQ(r.contact_force_W.size(), 2u);
     for (std::size_t f = 0; f < 2; ++f) {
       const Eigen::Vector3d& sole = r.sole_W[f];
       if (std::abs(sole.x() - start.x) > 0.8 || std::abs(sole.y() - start.y) > 0.5) continue;
       ++on_run_up;
       ASSERT_NEAR(r.sole_clearance_m[f], sole.z() - start.z, 1e-4) << "t = " << r.time_s << ", foot " << f;
       lifted += r.sole_clearance_m[f] > 0.01;
+      // level ground pushes up, and only on a foot that touches it: far from feet_stumble's
+      // ratio of 2 (measured: 20 % of |F_z| sideways in the spawn's first step, where the soles'
+      // edges meet the ground first, 5 % in the next, then mostly under 1 %)
+      const Eigen::Vector3d& force = r.contact_force_W[f];
+      if (!r.foot_contact[f]) {
+        EXPECT_EQ(force.norm(), 0.0) << "t = " << r.time_s << ", foot " << f;
+      } else {
+        EXPECT_GE(force.z(), 0.0) << "t = " << r.time_s << ", foot " << f;
+        EXPECT_LE(force.head<2>().norm(), 0.25 * force.z() + 1e-6) << "t = " << r.time_s << ", foot " << f;
+        loaded += force.z() > 100.0;
+      }
     }
   }
   EXPECT_GT(on_run_up, 20);
   EXPECT_GT(lifted, 0) << "the untrained network lifts a foot at some step";
+  EXPECT_GT(loaded, 10) << "the feet carry the robot (N)";
   // standing at the start: soles on the ground (within contact penetration), beside the base
   for (std::size_t f = 0; f < 2; ++f) {
     EXPECT_NEAR(rows.front().sole_clearance_m[f], 0.0, 0.01) << "foot " << f;

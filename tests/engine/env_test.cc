@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <set>
 
+#include "terrains/custom_terrain.h"
 #include "terrains/terrain_generator.h"
 #include "terrains/terrain_grid.h"
 
@@ -52,6 +54,12 @@ TEST(Env, StandsStillUnderZeroActions) {
   // double stance: the air-time aid pays nothing
   EXPECT_EQ(env.step(zero).reward.term[static_cast<int>(RewardTerm::kFeetAirTime)], 0.0);
   EXPECT_NEAR(force, robot()->model->total_mass() * 9.81, 0.1 * robot()->model->total_mass() * 9.81);
+  // on level ground the normal forces on the feet point straight up, and no foot stumbles
+  for (const auto& f : env.state().feet) {
+    EXPECT_NEAR(f.contact_force_W.z(), f.normal_force_n, 1e-4 * f.normal_force_n);
+    EXPECT_LT(f.contact_force_W.head<2>().norm(), 1e-3 * f.normal_force_n);
+  }
+  EXPECT_EQ(env.step(zero).reward.term[static_cast<int>(RewardTerm::kFeetStumble)], 0.0);
   // standing still at a zero command scores full tracking and no penalty for height
   const StepResult r = env.step(zero);
   EXPECT_GT(r.reward.term[static_cast<int>(RewardTerm::kLinVelXY)], 0.95);
@@ -484,6 +492,44 @@ TEST(Env, AShareOfDrawnCommandsHoldsTheHeadingAndNoShareLeavesTheDrawsAsTheyWere
   }
   EXPECT_GT(held, episodes / 4);
   EXPECT_LT(held, 3 * episodes / 4);
+}
+
+// The feet's contact force is the sum of the normal forces along their contact normals: on a
+// ramp rising 0.25 in +x it leans back by exactly that slope, whatever part of the sole touches,
+// and feet_stumble compares its horizontal and vertical parts with stumble_force_ratio. The
+// robot stands off the face's diagonals, which cross at its centre (3, 0): a sole that sinks
+// into the edge between the face's two triangles, as the spawn on an incline sinks the toes,
+// is pushed along that edge's normals as well (at (3, 0) the left foot met 12 kN of impulses
+// that cancel to 0.8 kN; Bullet's internal-edge contacts, which the engine does not adjust).
+TEST(Env, TheFeetsContactForceIsNormalToTheFaceTheyStandOn) {
+  const double rise_over_run = 0.25;
+  const TerrainTile ramp = make_terrain_tile(parse_custom_terrain_yaml(
+      "start: {x: 2.0, y: 1.0, yaw: 0.0}\n"
+      "primitives:\n"
+      "  - ramp: {min: [0, -2, -1], max: [6, 2], top_z: [0.0, 1.5]}\n", "ramp.yaml"));
+  std::vector<std::array<double, 2>> stumble_at;  // the term at ratio 0.2, then 0.3, per step
+  for (const double ratio : {0.2, 0.3}) {
+    EnvConfig c = quiet_config();
+    c.rewards.stumble_force_ratio = ratio;
+    Env env(robot(), c, 1, 0);
+    env.reset(ramp, 0, Eigen::Vector3d::Zero());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+    for (int i = 0; i < 25; ++i) {  // 0.5 s: the feet settle onto the incline
+      const StepResult r = env.step(zero);
+      ASSERT_FALSE(r.done()) << "terminated (" << to_string(r.termination) << ") at step " << i;
+      if (i >= 20) stumble_at.push_back({ratio, r.reward.term[static_cast<int>(RewardTerm::kFeetStumble)]});
+    }
+    for (const auto& f : env.state().feet) {
+      ASSERT_TRUE(f.contact);
+      ASSERT_GT(f.contact_force_W.z(), 50.0);  // N: each foot carries part of the robot
+      // the face's normal is (-0.25, 0, 1) / |.|: the force on the foot points up and back
+      EXPECT_NEAR(f.contact_force_W.x() / f.contact_force_W.z(), -rise_over_run, 1e-3);
+      EXPECT_NEAR(f.contact_force_W.y() / f.contact_force_W.z(), 0.0, 1e-3);
+      EXPECT_NEAR(f.contact_force_W.norm(), f.normal_force_n, 1e-6 * f.normal_force_n);
+    }
+  }
+  // 0.25 is more horizontal than 0.2 x vertical and less than 0.3 x vertical
+  for (const auto& [ratio, stumble] : stumble_at) EXPECT_EQ(stumble, ratio < 0.25 ? 1.0 : 0.0) << ratio;
 }
 
 }  // namespace

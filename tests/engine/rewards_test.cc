@@ -339,4 +339,41 @@ TEST(Rewards, JointDeviationSumsTheNamedJointsDistanceFromTheirStance) {
   }
 }
 
+// A foot stumbles when its contact force is more horizontal than stumble_force_ratio times its
+// vertical part: a toe pressed against a riser, not a sole on level ground or a slope.
+TEST(Rewards, FeetStumbleFlagsAFootPushedMoreSidewaysThanUpOnly) {
+  RewardParams p;
+  RewardInputs in = standing();
+  in.feet.resize(2);
+  in.feet[0].stance = in.feet[1].stance = true;
+  in.feet[0].contact_force_W = Eigen::Vector3d(0.0, 0.0, 400.0);   // level ground
+  in.feet[1].contact_force_W = Eigen::Vector3d(-90.0, 0.0, 300.0);  // a 0.3 slope rising in +x
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kFeetStumble), 0.0);
+  // the right toe against a riser: 150 N horizontal, 60 N up (2.5 > 2), the left foot as before
+  in.feet[1].contact_force_W = Eigen::Vector3d(-120.0, 90.0, 60.0);
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kFeetStumble), 1.0);
+  EXPECT_EQ(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kFeetStumble)], 0.0)
+      << "weight 0 by default: not in the paper's table";
+  // at 2.6 the same force is not a stumble; the two feet count once
+  p = read_reward_params(ConfigNode::parse("weights: {feet_stumble: -1.5}\nstumble_force_ratio: 2.6\n", "r.yaml"));
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kFeetStumble), 0.0);
+  in.feet[0].contact_force_W = Eigen::Vector3d(0.0, -50.0, 10.0);  // a foot's side on a box
+  in.feet[1].contact_force_W = Eigen::Vector3d(-300.0, 0.0, 0.0);
+  EXPECT_EQ(compute_rewards(p, in).weighted[static_cast<int>(RewardTerm::kFeetStumble)], -1.5);
+  // a foot in the air has no force and does not stumble
+  in.feet[0].contact_force_W.setZero();
+  in.feet[1].contact_force_W.setZero();
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kFeetStumble), 0.0);
+  EXPECT_EQ(reward_term_name(RewardTerm::kFeetStumble), "feet_stumble");
+  for (const char* bad : {"stumble_force_ratio: 0\n", "stumble_force_ratio: -2\n", "stumble_force_ratio: .nan\n"}) {
+    try {
+      read_reward_params(ConfigNode::parse(bad, "r.yaml"));
+      FAIL() << "expected an error for " << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("stumble_force_ratio"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("r.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace unipoint
