@@ -61,9 +61,9 @@ enum class RewardTerm : int {
   kJointDeviation,
   // Not in the paper's table (weight 0 by default; a penalty): legged_gym's feet_stumble. 1 when
   // a foot's contact force is more horizontal than stumble_force_ratio x its vertical part (a
-  // toe against a riser or a box's side), else 0. Why: every blind run of session 20 fell at
-  // the paper's 10 cm steps the same way: both toes against the first riser, the soles pinned
-  // at one x while the base went on over them; no other term says a foot is blocked.
+  // toe against a riser or a box's side), else 0. Why: both blind low-start runs of session 20
+  // fall at the paper's 10 cm steps the same way: both toes against the first riser, the soles
+  // pinned at one x while the base goes on over them; no other term says a foot is blocked.
   kFeetStumble,
 };
 inline constexpr int kNumRewardTerms = 19;

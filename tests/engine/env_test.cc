@@ -499,8 +499,8 @@ TEST(Env, AShareOfDrawnCommandsHoldsTheHeadingAndNoShareLeavesTheDrawsAsTheyWere
 // and feet_stumble compares its horizontal and vertical parts with stumble_force_ratio. The
 // robot stands off the face's diagonals, which cross at its centre (3, 0): a sole that sinks
 // into the edge between the face's two triangles, as the spawn on an incline sinks the toes,
-// is pushed along that edge's normals as well (at (3, 0) the left foot met 12 kN of impulses
-// that cancel to 0.8 kN; Bullet's internal-edge contacts, which the engine does not adjust).
+// is pushed along that edge's normals as well (at (3, 0) the left foot met 12 kN of normal force
+// whose directions cancel to 0.8 kN: Bullet's internal-edge contacts, not adjusted by the engine).
 TEST(Env, TheFeetsContactForceIsNormalToTheFaceTheyStandOn) {
   const double rise_over_run = 0.25;
   const TerrainTile ramp = make_terrain_tile(parse_custom_terrain_yaml(
