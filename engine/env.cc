@@ -314,6 +314,9 @@ void Env::physics_substep() {
     if (terrain0 == terrain1) continue;  // self-contact, or nothing of ours
     const int body = sim_->body_of(terrain0 ? o1 : o0);
     if (body < 0) continue;
+    // the forces are summed for the feet only; every other body needs only whether it touches
+    const auto foot_it = std::find(a.foot_bodies.begin(), a.foot_bodies.end(), body);
+    const bool is_foot = foot_it != a.foot_bodies.end();
     double impulse = 0.0;
     // Bullet's normal points from body B to body A, so the impulse on A is +normal x impulse
     Eigen::Vector3d impulse_on_robot_W = Eigen::Vector3d::Zero();
@@ -321,17 +324,17 @@ void Env::physics_substep() {
     bool touching = false;
     for (int p = 0; p < man->getNumContacts(); ++p) {
       const btManifoldPoint& pt = man->getContactPoint(p);
-      if (pt.getDistance() <= kContactDistance_m) {
-        touching = true;
-        impulse += pt.getAppliedImpulse();
-        const btVector3& n = pt.m_normalWorldOnB;
-        impulse_on_robot_W += toward_robot * pt.getAppliedImpulse() * Eigen::Vector3d(n.x(), n.y(), n.z());
-      }
+      if (pt.getDistance() > kContactDistance_m) continue;
+      touching = true;
+      if (!is_foot) break;
+      impulse += pt.getAppliedImpulse();
+      const btVector3& n = pt.m_normalWorldOnB;
+      impulse_on_robot_W += toward_robot * pt.getAppliedImpulse() * Eigen::Vector3d(n.x(), n.y(), n.z());
     }
     if (!touching) continue;
     state_.body_contact[static_cast<std::size_t>(body)] = 1;
-    for (std::size_t f = 0; f < a.foot_bodies.size(); ++f) {
-      if (a.foot_bodies[f] != body) continue;
+    if (is_foot) {
+      const auto f = static_cast<std::size_t>(foot_it - a.foot_bodies.begin());
       contact_force_sum_[f] += impulse / config_.physics_dt_s;
       contact_force_vector_sum_[f] += impulse_on_robot_W / config_.physics_dt_s;
     }

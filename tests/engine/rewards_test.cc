@@ -3,11 +3,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
+#include <string>
 
 namespace unipoint {
 namespace {
 
 double term(const RewardBreakdown& b, RewardTerm t) { return b.term[static_cast<int>(t)]; }
+
+// Every YAML text of `bad` must be refused with an error that names `key` and the file.
+void expect_refused_naming(std::initializer_list<const char*> bad, const std::string& key) {
+  for (const char* text : bad) {
+    try {
+      read_reward_params(ConfigNode::parse(text, "r.yaml"));
+      ADD_FAILURE() << "expected an error for " << text;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("r.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
 
 RewardInputs standing() {
   RewardInputs in;
@@ -327,16 +342,9 @@ TEST(Rewards, JointDeviationSumsTheNamedJointsDistanceFromTheirStance) {
   EXPECT_EQ(p.joint_deviation_scales, (std::vector<double>{3.0, 0.5}));
   // a weight without joints, a pattern that is not a regular expression, a negative scale and a
   // scalar are errors
-  for (const char* bad : {"weights: {joint_deviation: -0.1}\n", "joint_deviation_joints: [\"waist_(\"]\n",
-                          "joint_deviation_joints: {waist_yaw_joint: -1}\n", "joint_deviation_joints: waist\n"}) {
-    try {
-      read_reward_params(ConfigNode::parse(bad, "r.yaml"));
-      FAIL() << "expected an error for " << bad;
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("joint_deviation_joints"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("r.yaml"), std::string::npos) << e.what();
-    }
-  }
+  expect_refused_naming({"weights: {joint_deviation: -0.1}\n", "joint_deviation_joints: [\"waist_(\"]\n",
+                         "joint_deviation_joints: {waist_yaw_joint: -1}\n", "joint_deviation_joints: waist\n"},
+                        "joint_deviation_joints");
 }
 
 // A foot stumbles when its contact force is more horizontal than stumble_force_ratio times its
@@ -365,15 +373,8 @@ TEST(Rewards, FeetStumbleFlagsAFootPushedMoreSidewaysThanUpOnly) {
   in.feet[1].contact_force_W.setZero();
   EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kFeetStumble), 0.0);
   EXPECT_EQ(reward_term_name(RewardTerm::kFeetStumble), "feet_stumble");
-  for (const char* bad : {"stumble_force_ratio: 0\n", "stumble_force_ratio: -2\n", "stumble_force_ratio: .nan\n"}) {
-    try {
-      read_reward_params(ConfigNode::parse(bad, "r.yaml"));
-      FAIL() << "expected an error for " << bad;
-    } catch (const ConfigError& e) {
-      EXPECT_NE(std::string(e.what()).find("stumble_force_ratio"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("r.yaml"), std::string::npos) << e.what();
-    }
-  }
+  expect_refused_naming({"stumble_force_ratio: 0\n", "stumble_force_ratio: -2\n", "stumble_force_ratio: .nan\n"},
+                        "stumble_force_ratio");
 }
 
 }  // namespace unipoint
