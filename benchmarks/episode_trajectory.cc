@@ -1,5 +1,6 @@
 #include "benchmarks/episode_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,12 +24,16 @@ EpisodeObserver TrajectoryRecorder::observer() {
     r.time_s = s.time_s;
     r.base_W = s.X_WB.translation();
     r.yaw_rad = s.yaw();
+    const Eigen::Matrix3d R = s.X_WB.linear();
+    r.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+    r.roll_rad = std::atan2(R(2, 1), R(2, 2));
     r.velocity_W = s.v_WB_W;
     r.yaw_rate_radps = s.w_WB_W.z();
     r.command = v.env.command();
     r.joint_q_rad.resize(static_cast<Eigen::Index>(robot.driven_dofs.size()));
     for (std::size_t i = 0; i < robot.driven_dofs.size(); ++i)
       r.joint_q_rad(static_cast<Eigen::Index>(i)) = s.q(robot.driven_dofs[i]);
+    r.joint_tau_nm = s.tau_driven;
     for (const FootState& foot : s.feet) {
       const Eigen::Vector3d sole = foot.X_WF.translation();
       Ray down;
@@ -48,9 +53,10 @@ EpisodeObserver TrajectoryRecorder::observer() {
 
 std::string TrajectoryRecorder::csv() const {
   std::string out =
-      "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,"
+      "time_s,x_m,y_m,z_m,yaw_rad,pitch_rad,roll_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,"
       "command_yaw_rate_radps";
   for (const std::string& name : joint_names_) out += ",q_" + name + "_rad";
+  for (const std::string& name : joint_names_) out += ",tau_" + name + "_nm";
   for (const std::string& foot : foot_names_) {
     for (const char* column : {"_sole_x_m", "_sole_y_m", "_sole_z_m", "_clearance_m", "_contact",
                                "_force_x_n", "_force_y_n", "_force_z_n"})
@@ -58,9 +64,10 @@ std::string TrajectoryRecorder::csv() const {
   }
   out += '\n';
   for (const TrajectoryRow& r : rows_) {
-    const double values[] = {r.time_s,       r.base_W.x(),     r.base_W.y(),     r.base_W.z(),
-                             r.yaw_rad,      r.velocity_W.x(), r.velocity_W.y(), r.yaw_rate_radps,
-                             r.command.x(),  r.command.y(),    r.command.z()};
+    const double values[] = {r.time_s,         r.base_W.x(),     r.base_W.y(),     r.base_W.z(),
+                             r.yaw_rad,        r.pitch_rad,      r.roll_rad,       r.velocity_W.x(),
+                             r.velocity_W.y(), r.yaw_rate_radps, r.command.x(),    r.command.y(),
+                             r.command.z()};
     bool first = true;
     for (double x : values) {
       if (!first) out += ',';
@@ -68,6 +75,7 @@ std::string TrajectoryRecorder::csv() const {
       first = false;
     }
     for (Eigen::Index j = 0; j < r.joint_q_rad.size(); ++j) out += ',' + format_fixed(r.joint_q_rad(j), 6);
+    for (Eigen::Index j = 0; j < r.joint_tau_nm.size(); ++j) out += ',' + format_fixed(r.joint_tau_nm(j), 6);
     for (std::size_t f = 0; f < r.sole_W.size(); ++f) {
       for (int k = 0; k < 3; ++k) out += ',' + format_fixed(r.sole_W[f](k), 6);
       out += std::isnan(r.sole_clearance_m[f]) ? std::string(",nan") : ',' + format_fixed(r.sole_clearance_m[f], 6);

@@ -20,11 +20,19 @@ namespace unipoint {
 struct TrajectoryRow {
   double time_s = 0;
   Eigen::Vector3d base_W = Eigen::Vector3d::Zero();      // base origin (m)
-  double yaw_rad = 0;                                     // base yaw about world z
+  // base orientation as z-y-x angles, R_WB = Rz(yaw) Ry(pitch) Rx(roll): yaw about world z;
+  // pitch positive nose down (a forward lean), roll positive left side up (rad)
+  double yaw_rad = 0;
+  double pitch_rad = 0;
+  double roll_rad = 0;
   Eigen::Vector3d velocity_W = Eigen::Vector3d::Zero();  // base origin velocity (m/s)
   double yaw_rate_radps = 0;                              // world z angular velocity
   Eigen::Vector3d command = Eigen::Vector3d::Zero();     // v_x, v_y (heading frame), yaw rate
   Eigen::VectorXd joint_q_rad;                            // driven joints, in action order
+  // the driven joints' PD torques after the actuator's torque-speed limit, in the control step's
+  // last physics substep (N m; RobotState::tau_driven), action order: how near each joint works
+  // to its peak torque (robots/dr02's actuators)
+  Eigen::VectorXd joint_tau_nm;
   // per foot, robot.yaml's feet order:
   std::vector<Eigen::Vector3d> sole_W;     // sole centre (m)
   // height of the sole centre over the terrain straight below it (m): a ray cast down into the
@@ -56,8 +64,9 @@ class TrajectoryRecorder {
   const std::vector<std::string>& joint_names() const { return joint_names_; }
   // The feet's link names, robot.yaml's order.
   const std::vector<std::string>& foot_names() const { return foot_names_; }
-  // "time_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,
-  // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint, then per foot
+  // "time_s,x_m,y_m,z_m,yaw_rad,pitch_rad,roll_rad,vx_mps,vy_mps,yaw_rate_radps,command_vx_mps,command_vy_mps,
+  // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint, then "tau_<joint>_nm" per
+  // driven joint, then per foot
   // "<foot>_sole_x_m,<foot>_sole_y_m,<foot>_sole_z_m,<foot>_clearance_m,<foot>_contact,
   // <foot>_force_x_n,<foot>_force_y_n,<foot>_force_z_n"; a row per step with 6 decimals (contact
   // 0 or 1, a clearance without terrain below "nan").

@@ -1,5 +1,6 @@
 #include "benchmarks/protocol.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -246,6 +247,48 @@ std::vector<EpisodeSpec> shard_of(const std::vector<EpisodeSpec>& plan, int inde
     out.push_back(plan[i]);
   }
   return out;
+}
+
+EpisodeSpec planned_episode(const Protocol& p, const EpisodeKey& key) {
+  const auto refuse = [&p](const std::string& what) {
+    throw std::invalid_argument("protocol '" + p.name + "' (" + p.source.string() + "): " + what);
+  };
+  const auto join = [](const auto& values, const auto& text) {
+    std::string s;
+    for (const auto& v : values) s += (s.empty() ? "" : ", ") + text(v);
+    return s;
+  };
+  const auto quoted = [](const std::string& s) { return "'" + s + "'"; };
+  if (std::none_of(p.methods.begin(), p.methods.end(), [&](const MethodSpec& m) { return m.name == key.method; })) {
+    refuse("no method " + quoted(key.method) + "; it has " +
+           join(p.methods, [&](const MethodSpec& m) { return quoted(m.name); }));
+  }
+  if (std::none_of(p.conditions.begin(), p.conditions.end(), [&](const EvalCondition& c) { return c.name == key.condition; })) {
+    refuse("no condition " + quoted(key.condition) + "; it has " +
+           join(p.conditions, [&](const EvalCondition& c) { return quoted(c.name); }));
+  }
+  if (std::find(p.terrains.begin(), p.terrains.end(), key.terrain) == p.terrains.end()) {
+    refuse(std::string(p.settings.empty() ? "no terrain " : "no setting ") + quoted(key.terrain) +
+           "; it has " + join(p.terrains, quoted));
+  }
+  if (std::find(p.levels.begin(), p.levels.end(), key.level) == p.levels.end()) {
+    refuse("no level " + std::to_string(key.level) + "; it has " +
+           join(p.levels, [](int l) { return std::to_string(l); }) +
+           (p.settings.empty() ? "" : " (exact-value settings are level -1)"));
+  }
+  const auto in_range = [&](const char* name, int value, int count) {
+    if (value < 0 || value >= count) {
+      refuse(std::string("no ") + name + " " + std::to_string(value) + "; expected 0.." + std::to_string(count - 1));
+    }
+  };
+  in_range("training seed", key.seed, p.training_seeds);
+  in_range("environment", key.env, p.envs);
+  in_range("rollout", key.rollout, p.rollouts);
+  for (EpisodeSpec& s : plan_episodes(p)) {
+    if (s.key == key) return s;
+  }
+  refuse("the plan has no episode with this key");  // unreachable when the checks above pass
+  return {};
 }
 
 std::pair<int, int> parse_shard(const std::string& text) {

@@ -67,6 +67,12 @@ std::vector<EpisodeSpec> plan_episodes(const Protocol& protocol);
 // The episodes of shard `index` of `count` (index in [0, count)): every count-th of the plan.
 std::vector<EpisodeSpec> shard_of(const std::vector<EpisodeSpec>& plan, int index, int count);
 
+// The planned episode whose key is `key` (its seed and command as the plan gives them), so one
+// episode of a benchmark run can be replayed alone (`unipoint render --protocol`). Throws
+// std::invalid_argument naming the protocol and the part of the key it does not plan, with the
+// values it does (e.g. its tiles).
+EpisodeSpec planned_episode(const Protocol& protocol, const EpisodeKey& key);
+
 // Parses "i/N" (0-based i); throws naming the text.
 std::pair<int, int> parse_shard(const std::string& text);
 

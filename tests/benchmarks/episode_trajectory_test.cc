@@ -6,6 +6,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 namespace unipoint {
 namespace {
 
@@ -28,7 +30,15 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   EnvEpisodeRunner runner(make_env_runner_shared(p, env), 0);
   const EpisodeSpec spec = plan_episodes(p).front();
   TrajectoryRecorder trajectory;
-  const EpisodeRecord rec = runner.run_observed(spec, trajectory.observer());
+  // the base's orientation beside each row, to check the rows' angles against
+  std::vector<Eigen::Matrix3d> base_rotation_W;
+  std::vector<Eigen::VectorXd> tau_driven;
+  const EpisodeObserver record = trajectory.observer();
+  const EpisodeRecord rec = runner.run_observed(spec, [&](const EpisodeStepView& v) {
+    record(v);
+    base_rotation_W.push_back(v.env.state().X_WB.linear());
+    tau_driven.push_back(v.env.state().tau_driven);
+  });
   const auto& rows = trajectory.rows();
   // the state of each action, then the last state: steps + 1 rows, 20 ms apart
   const double dt = env.control_dt_s();
@@ -37,6 +47,19 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   // the record's distance is the progress along +x from the first row to the last
   EXPECT_NEAR(rows.back().base_W.x() - rows.front().base_W.x(), rec.distance_m, 1e-9);
   EXPECT_GT(rows.front().base_W.z(), 0.5) << "standing at the start";
+  // yaw, pitch and roll give back the base's rotation; it spawns level and ends a fall tilted
+  ASSERT_EQ(base_rotation_W.size(), rows.size());
+  double tilt_rad = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rows[i].yaw_rad, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rows[i].pitch_rad, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rows[i].roll_rad, Eigen::Vector3d::UnitX())).toRotationMatrix();
+    ASSERT_LT((R - base_rotation_W[i]).norm(), 1e-9) << "t = " << rows[i].time_s;
+    tilt_rad = std::max({tilt_rad, std::abs(rows[i].pitch_rad), std::abs(rows[i].roll_rad)});
+  }
+  EXPECT_LT(std::abs(rows.front().pitch_rad) + std::abs(rows.front().roll_rad), 0.02);
+  ASSERT_EQ(rec.outcome, EpisodeEnd::kFall);
+  EXPECT_GT(tilt_rad, 0.3) << "a fall tilts the base";
   // the fixed command's velocities, and a yaw rate that holds the +x heading at every row
   for (const TrajectoryRow& r : rows) {
     ASSERT_EQ(r.command.x(), 1.0);
@@ -56,6 +79,13 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
     for (const TrajectoryRow& r : rows) moved_rad = std::max(moved_rad, std::abs(r.joint_q_rad(i) - robot.default_action_q(i)));
   }
   EXPECT_GT(moved_rad, 0.05) << "the untrained network moves its joints";
+  // the joints' torques are the state's, and they hold the robot up (the knees carry its weight)
+  double max_tau_nm = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].joint_tau_nm, tau_driven[i]) << "t = " << rows[i].time_s;
+    max_tau_nm = std::max(max_tau_nm, rows[i].joint_tau_nm.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(max_tau_nm, 10.0);
   // the same episode again: the same path, bit for bit
   TrajectoryRecorder again;
   runner.run_observed(spec, again.observer());
@@ -64,11 +94,12 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   std::istringstream csv(trajectory.csv());
   std::string line, last;
   std::getline(csv, line);
-  EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,pitch_rad,roll_rad,vx_mps,", 0), 0u) << line;
   EXPECT_NE(line.find(",command_yaw_rate_radps,q_left_hip_pitch_joint_rad,"), std::string::npos) << line;
   const int foot_columns = 8 * static_cast<int>(robot.config.feet.size());
-  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << line;
-  EXPECT_NE(line.find(",q_" + trajectory.joint_names().back() + "_rad," + robot.config.feet[0] + "_sole_x_m,"), std::string::npos) << line;
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13 + 2 * robot.num_actions() + foot_columns - 1) << line;
+  EXPECT_NE(line.find(",q_" + trajectory.joint_names().back() + "_rad,tau_" + trajectory.joint_names().front() + "_nm,"), std::string::npos) << line;
+  EXPECT_NE(line.find(",tau_" + trajectory.joint_names().back() + "_nm," + robot.config.feet[0] + "_sole_x_m,"), std::string::npos) << line;
   std::size_t n = 0;
   while (std::getline(csv, line)) {
     last = line;
@@ -77,7 +108,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   EXPECT_EQ(n, rows.size());
   const std::size_t comma = last.find(',');
   EXPECT_NEAR(std::stod(last.substr(comma + 1)), rows.back().base_W.x(), 1e-6);
-  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 11 + robot.num_actions() + foot_columns - 1) << last;
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), 13 + 2 * robot.num_actions() + foot_columns - 1) << last;
   EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().contact_force_W.back().z(), 1e-6);
 }
 

@@ -100,6 +100,42 @@ TEST(Protocol, ShardsPartitionThePlan) {
   EXPECT_THROW(parse_shard("1-4"), std::invalid_argument);
 }
 
+std::string planning_error(const Protocol& p, const EpisodeKey& key) {
+  try {
+    planned_episode(p, key);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// `render --protocol` replays one episode of a run: the planned episode of a key is the plan's
+// own (same seed, index and command), and a key the plan does not have is refused by its part.
+TEST(Protocol, APlannedEpisodeIsThePlansOwnAndAnUnplannedKeyIsNamed) {
+  const Protocol p = small();
+  const auto plan = plan_episodes(p);
+  for (const std::size_t i : {std::size_t{0}, std::size_t{37}, plan.size() - 1}) {
+    const EpisodeSpec s = planned_episode(p, plan[i].key);
+    EXPECT_EQ(s.key, plan[i].key);
+    EXPECT_EQ(s.plan_index, i);
+    EXPECT_EQ(s.episode_seed, plan[i].episode_seed);
+  }
+  const auto error_for = [&p](const EpisodeKey& k) { return planning_error(p, k); };
+  EXPECT_THAT(error_for({"c", "nominal", "stairs", 0, 0, 0, 0}), HasSubstr("no method 'c'; it has 'a', 'b'"));
+  EXPECT_THAT(error_for({"a", "lidar_off", "stairs", 0, 0, 0, 0}), HasSubstr("no condition 'lidar_off'"));
+  EXPECT_THAT(error_for({"a", "nominal", "slope", 0, 0, 0, 0}), HasSubstr("no terrain 'slope'; it has 'stairs', 'gap'"));
+  EXPECT_THAT(error_for({"a", "nominal", "gap", 5, 0, 0, 0}), HasSubstr("no level 5; it has 0, 9"));
+  EXPECT_THAT(error_for({"a", "nominal", "gap", 9, 2, 0, 0}), HasSubstr("no training seed 2; expected 0..1"));
+  EXPECT_THAT(error_for({"a", "nominal", "gap", 9, 0, 3, 0}), HasSubstr("no environment 3; expected 0..2"));
+  EXPECT_THAT(error_for({"a", "nominal", "gap", 9, 0, 0, -1}), HasSubstr("no rollout -1"));
+  // a protocol of exact-value settings: its tiles are the settings, at level -1
+  const Protocol low = load_protocol("low_obstacles");
+  const EpisodeSpec s = planned_episode(low, {"blind", "nominal", "stairs_3cm", -1, 0, 5, 0});
+  EXPECT_EQ(s.plan_index, 5u);
+  EXPECT_EQ(s.command_vx_mps, low.command_vx_mps);
+  EXPECT_THAT(planning_error(low, {"blind", "nominal", "stairs", 0, 0, 0, 0}), HasSubstr("no setting 'stairs'; it has 'stairs_3cm', 'stairs_6cm'"));
+}
+
 TEST(Protocol, BadInputIsNamedBeforeAnythingRuns) {
   EXPECT_THAT(error_of("name: x\nterrains: [stairs, lava]\n"), HasSubstr("key 'terrains[1]'"));
   EXPECT_THAT(error_of("name: x\nterrains: [lava]\n"), HasSubstr("lava"));
