@@ -10,6 +10,7 @@
 #include <regex>
 #include <stdexcept>
 
+#include "engine/internal_edge_contacts.h"
 #include "engine/self_occlusion_scene.h"
 #include "engine/terrain_plane.h"
 #include "robots/physics_world.h"
@@ -195,6 +196,7 @@ void Env::reset(const TerrainTile& tile, std::uint64_t episode,
   terrain_object_->setCollisionShape(tile.bullet->shape());
   terrain_object_->setFriction(1.0);  // Bullet multiplies frictions: the robot's carries the draw
   terrain_object_->setRestitution(0.0);
+  if (config_.smooth_internal_edges) smooth_internal_edge_contacts(terrain_object_.get());
   world_->world()->addCollisionObject(terrain_object_.get(), btBroadphaseProxy::StaticFilter,
                                       btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
   const StartPose& start = tile.mesh->meta.start;

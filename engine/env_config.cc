@@ -30,6 +30,7 @@ EnvConfig read_env_config(const ConfigNode& node) {
   r.read("physics_dt_s", &c.physics_dt_s);
   r.read("substeps", &c.substeps);
   r.read("solver_iterations", &c.solver_iterations);
+  r.read("smooth_internal_edges", &c.smooth_internal_edges);
   r.read("action_clip", &c.action_clip);
   r.read("max_action_delay_s", &c.max_action_delay_s);
   r.read("domain_randomization", &c.domain_randomization);

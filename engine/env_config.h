@@ -46,6 +46,10 @@ struct EnvConfig {
   double physics_dt_s = 0.005;       // Bullet step; 4 substeps per 50 Hz control step
   int substeps = 4;
   int solver_iterations = 10;
+  // Bullet's internal-edge correction on the terrain (engine/internal_edge_contacts.h): a foot on
+  // the edge two coplanar triangles share gets the face's normal, not the edge's. Off by default
+  // since it changes every trajectory, and with them every committed result (session 22).
+  bool smooth_internal_edges = false;
   // legged_gym's clip; the joint limits bound the targets long before it matters
   double action_clip = 100.0;
   double max_action_delay_s = 0.040;  // drawn per episode in whole substeps 0..8
@@ -67,7 +71,8 @@ struct EnvConfig {
 // The project's robot description (robots/dr02/robot.yaml in the source tree).
 std::filesystem::path default_robot_yaml();
 
-// Reads {robot_yaml, physics_dt_s, substeps, solver_iterations, action_clip, max_action_delay_s,
+// Reads {robot_yaml, physics_dt_s, substeps, solver_iterations, smooth_internal_edges,
+// action_clip, max_action_delay_s,
 // domain_randomization, observation_noise: {...}, commands: {...}, rewards: {...},
 // termination: {...}, end_at_goal}.
 EnvConfig read_env_config(const ConfigNode& node);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <set>
 
 #include "terrains/custom_terrain.h"
@@ -530,6 +531,54 @@ TEST(Env, TheFeetsContactForceIsNormalToTheFaceTheyStandOn) {
   }
   // 0.25 is more horizontal than 0.2 x vertical and less than 0.3 x vertical
   for (const auto& [ratio, stumble] : stumble_at) EXPECT_EQ(stumble, ratio < 0.25 ? 1.0 : 0.0) << ratio;
+}
+
+
+// A foot whose sole the ramp's diagonal (the edge its two coplanar triangles share) crosses: the
+// plain contacts push it sideways as well (the edge's direction, not the face's), the internal-
+// edge correction gives every contact the face's normal (engine/internal_edge_contacts.h).
+TEST(Env, SmoothInternalEdgesGiveAFootOnATrianglesSharedEdgeTheFacesNormal) {
+  const TerrainTile ramp = make_terrain_tile(parse_custom_terrain_yaml(
+      "start: {x: 2.97, y: -0.1, yaw: 0.0}\n"  // the diagonal runs under the left sole
+      "primitives:\n"
+      "  - ramp: {min: [0, -2, -1], max: [6, 2], top_z: [0.0, 1.5]}\n", "ramp.yaml"));
+  const Eigen::Vector3d face_normal = Eigen::Vector3d(-0.25, 0.0, 1.0).normalized();
+  // off unless configured (it changes every trajectory); the shipped bench config turns it on
+  EXPECT_FALSE(EnvConfig{}.smooth_internal_edges);
+  EXPECT_TRUE(read_env_config(ConfigNode::load_file(std::filesystem::path(UNIPOINT_SOURCE_DIR) /
+                                                    "benchmarks/env_configs/smooth_internal_edges.yaml"))
+                  .smooth_internal_edges);
+  try {
+    read_env_config(ConfigNode::parse("smooth_internal_edges: sometimes\n", "env.yaml"));
+    ADD_FAILURE() << "expected an error for a value that is not a bool";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("smooth_internal_edges"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("env.yaml"), std::string::npos) << e.what();
+  }
+  for (const bool smooth : {false, true}) {
+    EnvConfig c = quiet_config();
+    c.smooth_internal_edges = smooth;
+    Env env(robot(), c, 1, 0);
+    env.reset(ramp, 0, Eigen::Vector3d::Zero());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(kNumActions);
+    double most_off_normal = 0;  // the largest |F x n| / |F| of a foot's force over the steps
+    int contacts = 0;
+    for (int i = 0; i < 25; ++i) {
+      const StepResult r = env.step(zero);
+      ASSERT_FALSE(r.done()) << "terminated (" << to_string(r.termination) << ") at step " << i;
+      for (const auto& f : env.state().feet) {
+        if (f.contact_force_W.norm() < 50.0) continue;  // N: a foot landing, or in the air
+        ++contacts;
+        most_off_normal = std::max(most_off_normal, f.contact_force_W.cross(face_normal).norm() / f.contact_force_W.norm());
+      }
+    }
+    EXPECT_GT(contacts, 20);
+    if (smooth) {
+      EXPECT_LT(most_off_normal, 1e-3) << "every contact along the face's normal";
+    } else {
+      EXPECT_GT(most_off_normal, 0.05) << "the plain contacts at the edge lean sideways (session 22: 0.11)";
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#pragma once
+// Bullet's correction of contacts at a triangle mesh's internal edges, switched on per terrain
+// object. A box (a foot) that sinks into the edge two coplanar triangles share meets each
+// triangle on its own, and the box-triangle test can return the edge's direction instead of the
+// face's: session 21 measured 12 kN of normal force on a foot standing still on the diagonal of
+// a 0.25 ramp, its directions cancelling to 0.8 kN. btAdjustInternalEdgeContacts snaps such a
+// contact's normal to the triangle's own using the btTriangleInfoMap that BulletTerrain builds.
+
+class btCollisionObject;
+
+namespace unipoint {
+
+// Marks `terrain` (whose shape is a BulletTerrain's btBvhTriangleMeshShape) for the correction
+// and installs the contact-added callback that applies it. The callback is Bullet's global
+// gContactAddedCallback, installed once and only ever set to the same function; it acts only on
+// contacts of marked objects and writes nothing but the contact point, so worlds stepped on
+// different threads do not share state through it.
+void smooth_internal_edge_contacts(btCollisionObject* terrain);
+
+}  // namespace unipoint
