@@ -30,7 +30,10 @@ def percentile(sorted_values, q):
 
 def peak_torques(robot_yaml):
     """{driven joint name: peak torque (N m)} from robot.yaml's actuator_types and driven_joints."""
-    text = open(robot_yaml).read()
+    try:
+        text = open(robot_yaml).read()
+    except OSError as e:
+        sys.exit(f"{robot_yaml}: cannot read the robot description ({e.strerror})")
     peaks_by_type = {m.group(1): float(m.group(2)) for m in
                      re.finditer(r"^\s+(\w+):\s*\{.*peak_torque:\s*([0-9.]+)", text, re.M)}
     section = text.split("driven_joints:", 1)
@@ -61,6 +64,8 @@ def main():
     load = {name: [] for name in peaks}
     rows_used = 0
     for path in a.csv:
+        if not os.path.isfile(path):
+            sys.exit(f"{path}: no such trajectory CSV")
         with open(path) as f:
             reader = csv.DictReader(f)
             missing = [n for n in peaks if f"tau_{n}_nm" not in reader.fieldnames]
