@@ -259,11 +259,12 @@ EpisodeSpec planned_episode(const Protocol& p, const EpisodeKey& key) {
     return s;
   };
   const auto quoted = [](const std::string& s) { return "'" + s + "'"; };
-  if (std::none_of(p.methods.begin(), p.methods.end(), [&](const MethodSpec& m) { return m.name == key.method; })) {
+  const auto named = [](const std::string& name) { return [&name](const auto& e) { return e.name == name; }; };
+  if (std::none_of(p.methods.begin(), p.methods.end(), named(key.method))) {
     refuse("no method " + quoted(key.method) + "; it has " +
            join(p.methods, [&](const MethodSpec& m) { return quoted(m.name); }));
   }
-  if (std::none_of(p.conditions.begin(), p.conditions.end(), [&](const EvalCondition& c) { return c.name == key.condition; })) {
+  if (std::none_of(p.conditions.begin(), p.conditions.end(), named(key.condition))) {
     refuse("no condition " + quoted(key.condition) + "; it has " +
            join(p.conditions, [&](const EvalCondition& c) { return quoted(c.name); }));
   }
@@ -278,7 +279,8 @@ EpisodeSpec planned_episode(const Protocol& p, const EpisodeKey& key) {
   }
   const auto in_range = [&](const char* name, int value, int count) {
     if (value < 0 || value >= count) {
-      refuse(std::string("no ") + name + " " + std::to_string(value) + "; expected 0.." + std::to_string(count - 1));
+      refuse(std::string("no ") + name + " " + std::to_string(value) + "; expected 0.." +
+             std::to_string(count - 1));
     }
   };
   in_range("training seed", key.seed, p.training_seeds);

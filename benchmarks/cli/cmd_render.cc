@@ -33,6 +33,7 @@ struct RenderArgs {
   std::string trajectory;
   // --protocol: an episode of a protocol file instead of (T, L, env 0) of a one-tile protocol
   std::string protocol;
+  std::string env_config;  // as bench --env-config
   std::string condition = EvalCondition{}.name;
   int env = 0, rollout = 0;
   bool seed_given = false, command_given = false;
@@ -62,7 +63,9 @@ std::pair<Protocol, EpisodeSpec> episode_to_render(const RenderArgs& a) {
   Protocol p;
   if (a.protocol.empty()) {
     if (a.env != 0 || a.rollout != 0 || a.condition != EvalCondition{}.name) {
-      throw std::invalid_argument("render: --env, --rollout and --condition pick an episode of --protocol FILE; without it the episode is env 0, rollout 0, nominal");
+      throw std::invalid_argument(
+          "render: --env, --rollout and --condition pick an episode of --protocol FILE; without it "
+          "the episode is env 0, rollout 0, nominal");
     }
     p.name = "render";
     p.run_seed = a.seed;
@@ -85,7 +88,8 @@ std::pair<Protocol, EpisodeSpec> episode_to_render(const RenderArgs& a) {
       planned_episode(p, EpisodeKey{method.name, a.condition, a.type, level, 0, a.env, a.rollout});
   // only the tile and condition of this episode are built
   const auto keep_only = [](auto& list, auto keep) {
-    list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& e) { return !keep(e); }), list.end());
+    list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& e) { return !keep(e); }),
+               list.end());
   };
   keep_only(p.conditions, [&](const EvalCondition& c) { return c.name == a.condition; });
   return {p, spec};
@@ -102,6 +106,7 @@ void run_render(const RenderArgs& a) {
   o.video.crf = a.crf;
   o.still_time_s = a.still_time;
   EnvConfig env;
+  if (!a.env_config.empty()) env = read_env_config(ConfigNode::load_file(a.env_config));
   // point overlays need the sensors even for a policy that reads none (they draw from their own
   // streams, so the robot's trajectory does not change)
   if (o.overlays.points || o.overlays.tokens || o.camera == CameraMode::kSensor) {
@@ -122,8 +127,8 @@ void run_render(const RenderArgs& a) {
     const EpisodeRecord rec = runner.run_observed(spec, trajectory.observer());
     trajectory.write_csv(a.trajectory);
     o.outcome = rec.outcome;
-    std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": " << to_string(rec.outcome) << " after " << rec.duration_s
-              << " s, " << rec.distance_m << " m along the track; " << trajectory.rows().size()
+    std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": "
+              << to_string(rec.outcome) << " after " << rec.duration_s << " s, " << rec.distance_m << " m along the track; " << trajectory.rows().size()
               << " trajectory rows\n";
     std::cout << a.trajectory << "\n";
     if (a.out.empty()) return;
@@ -132,8 +137,8 @@ void run_render(const RenderArgs& a) {
     o.outcome = runner.run(spec).outcome;
   }
   const EpisodeVideoResult r = record_episode_video(runner, spec, out, o);
-  std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": " << to_string(r.record.outcome) << " after "
-            << r.record.duration_s << " s; " << r.frames << " frame(s) " << a.width << "x"
+  std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": "
+            << to_string(r.record.outcome) << " after " << r.record.duration_s << " s; " << r.frames << " frame(s) " << a.width << "x"
             << a.height << " (" << r.codec << ") in " << r.episode_s << " s (render "
             << r.render_s << " s, encode " << r.encode_s << " s)\n";
   std::cout << out.string() << "\n";
@@ -148,7 +153,8 @@ CommandRegistrar render_registrar(40, "render", [](CLI::App& app) {
   sub->add_option("--name", a->name, "Method name in the text strip (default from the SPEC)");
   sub->add_option("--type", a->type, "Terrain type, or with --protocol one of its tiles (a "
                   "terrain type, or the name of an exact-value setting)")->capture_default_str();
-  sub->add_option("--level", a->level, "Level 0..9 (ignored for a protocol's settings)")->capture_default_str();
+  sub->add_option("--level", a->level, "Level 0..9 (ignored for a protocol's settings)")
+      ->capture_default_str();
   sub->add_option("--seed", a->seed, "Run seed (tiles and episode, as bench --seed; with "
                   "--protocol its run_seed unless given)")
       ->capture_default_str()->each([a](const std::string&) { a->seed_given = true; });
@@ -158,6 +164,8 @@ CommandRegistrar render_registrar(40, "render", [](CLI::App& app) {
   sub->add_option("--protocol", a->protocol, "Render an episode of this protocol (a file, or a "
                   "name in benchmarks/protocols/): the one of --type, --level, --env, --rollout "
                   "and --condition, training seed 0, as `bench --protocol` runs it");
+  sub->add_option("--env-config", a->env_config, "Environment YAML, as bench --env-config "
+                  "(default: the paper's)");
   sub->add_option("--env", a->env, "With --protocol: environment index")->capture_default_str();
   sub->add_option("--rollout", a->rollout, "With --protocol: rollout index")->capture_default_str();
   sub->add_option("--condition", a->condition, "With --protocol: evaluation condition")

@@ -569,7 +569,8 @@ TEST(Env, SmoothInternalEdgesGiveAFootOnATrianglesSharedEdgeTheFacesNormal) {
       for (const auto& f : env.state().feet) {
         if (f.contact_force_W.norm() < 50.0) continue;  // N: a foot landing, or in the air
         ++contacts;
-        most_off_normal = std::max(most_off_normal, f.contact_force_W.cross(face_normal).norm() / f.contact_force_W.norm());
+        const double off_normal = f.contact_force_W.cross(face_normal).norm() / f.contact_force_W.norm();
+        most_off_normal = std::max(most_off_normal, off_normal);
       }
     }
     EXPECT_GT(contacts, 20);
