@@ -86,6 +86,15 @@ std::string protocol_fingerprint(const Protocol& protocol) {
   return buf;
 }
 
+std::string env_config_fingerprint(const fs::path& env_config) {
+  if (env_config.empty()) return "";
+  std::uint64_t h = mix64(0);
+  for (char c : read_file(env_config)) h = mix64(h ^ static_cast<unsigned char>(c));
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_runner,
                             const HarnessOptions& options) {
   const double start = now_s();
@@ -93,6 +102,9 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
   const std::vector<EpisodeSpec> plan =
       shard_of(plan_episodes(protocol), options.shard_index, options.shard_count);
   const std::string fingerprint = protocol_fingerprint(protocol);
+  const std::string env_fingerprint = env_config_fingerprint(options.env_config);
+  const std::string env_name = options.env_config.empty() ? "the default environment"
+                                                          : "env config " + options.env_config.string();
 
   HarnessResult result;
   result.planned = plan.size();
@@ -117,6 +129,14 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
                                state.value("protocol", "?") +
                                "' with a different episode plan; refusing to resume into it");
     }
+    // a run before session 22 recorded no environment: it ran in the default one
+    if (state.value("env_config_fingerprint", "") != env_fingerprint) {
+      const std::string was = state.value("env_config", "");
+      throw std::runtime_error(result.episodes_file.string() + ": was run in " +
+                               (was.empty() ? "the default environment" : "env config " + was) +
+                               ", not in " + env_name +
+                               " (or that file has changed since); refusing to resume into it");
+    }
     std::set<EpisodeKey> planned;
     for (const auto& s : plan) planned.insert(s.key);
     for (EpisodeRecord& r : read_episodes_csv(result.episodes_file)) {
@@ -138,6 +158,8 @@ HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_
   {
     nlohmann::json state = {{"protocol", protocol.name},
                             {"fingerprint", fingerprint},
+                            {"env_config", options.env_config.string()},
+                            {"env_config_fingerprint", env_fingerprint},
                             {"shard_index", options.shard_index},
                             {"shard_count", options.shard_count},
                             {"planned", plan.size()}};
@@ -260,7 +282,8 @@ void write_run_outputs(const Protocol& protocol, const HarnessOptions& options,
     wall_total += read_json(manifest).value("wall_time_s", 0.0);
   }
   write_manifest(options.out_dir, protocol, protocol_fingerprint(protocol), options.threads,
-                 wall_total, all.size(), ranks);
+                 wall_total, all.size(), ranks, options.env_config,
+                 env_config_fingerprint(options.env_config));
 }
 
 std::size_t merge_runs(const std::vector<fs::path>& run_dirs, const fs::path& out_dir) {

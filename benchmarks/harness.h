@@ -36,7 +36,13 @@ struct HarnessOptions {
   std::size_t checkpoint_every = 25;  // completed episodes between rewrites of the episodes file
   ProgressMode progress = ProgressMode::kAuto;
   const std::atomic<bool>* stop = nullptr;  // when set, workers finish their episode and stop
+  // the environment YAML the runners were built from (bench --env-config), empty for the
+  // default environment: named in manifest.json, and a resume must use a file of the same content
+  std::filesystem::path env_config;
 };
+
+// A fingerprint of an environment YAML's bytes ("" for none): a run resumes only with the same.
+std::string env_config_fingerprint(const std::filesystem::path& env_config);
 
 struct HarnessResult {
   std::size_t planned = 0;       // episodes in this shard's plan

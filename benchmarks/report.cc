@@ -114,7 +114,8 @@ void write_report(const std::filesystem::path& dir, const std::string& protocol_
 
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
-                    std::size_t episodes, int ranks) {
+                    std::size_t episodes, int ranks, const std::filesystem::path& env_config,
+                    const std::string& env_config_fingerprint) {
   const BuildInfo b = build_info();
   nlohmann::json methods = nlohmann::json::array();
   for (const auto& m : protocol.methods) methods.push_back({{"name", m.name}, {"policy", m.spec}});
@@ -140,6 +141,10 @@ void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     {"envs", protocol.envs}, {"rollouts", protocol.rollouts},
                     {"command_vx_mps", protocol.command_vx_mps}}},
       {"methods", methods},
+      // null: the paper's default environment (engine/env_config.h)
+      {"env_config", env_config.empty() ? nlohmann::json(nullptr)
+                                        : nlohmann::json({{"file", env_config.string()},
+                                                          {"fingerprint", env_config_fingerprint}})},
       {"episodes", episodes},
       {"threads", threads},
       {"mpi_ranks", ranks},

@@ -21,9 +21,12 @@ void write_report(const std::filesystem::path& dir, const std::string& protocol_
                   const std::string& description, const std::vector<MethodSpec>& methods,
                   const std::vector<EpisodeRecord>& records);
 
-// `threads` per process; `ranks` MPI processes (1 without MPI).
+// `threads` per process; `ranks` MPI processes (1 without MPI); `env_config` the environment
+// YAML of bench --env-config (empty: the default environment) and its env_config_fingerprint.
 void write_manifest(const std::filesystem::path& dir, const Protocol& protocol,
                     const std::string& fingerprint, int threads, double wall_s,
-                    std::size_t episodes, int ranks = 1);
+                    std::size_t episodes, int ranks = 1,
+                    const std::filesystem::path& env_config = {},
+                    const std::string& env_config_fingerprint = "");
 
 }  // namespace unipoint

@@ -53,6 +53,7 @@ void run_bench(const BenchArgs& a) {
   if (!a.env_config.empty()) env = read_env_config(ConfigNode::load_file(a.env_config));
 
   HarnessOptions o;
+  o.env_config = a.env_config;
   o.out_dir = a.out.empty() ? std::filesystem::path("results") / protocol.name
                             : std::filesystem::path(a.out);
   o.threads = a.threads;

@@ -146,6 +146,44 @@ TEST_F(HarnessTest, ResumeIntoAnotherProtocolIsRefused) {
   }
 }
 
+// The environment a run was made in (bench --env-config) is part of the run: the manifest names
+// it, and a resume in another environment, or after its file changed, is refused.
+TEST_F(HarnessTest, ResumeInAnotherEnvironmentIsRefusedAndTheManifestNamesIt) {
+  fs::create_directories(root_);
+  const fs::path smooth = root_ / "smooth.yaml", other = root_ / "other.yaml";
+  write_file_atomic(smooth, "smooth_internal_edges: true\n");
+  write_file_atomic(other, "smooth_internal_edges: false\n");
+  HarnessOptions o;
+  o.out_dir = root_ / "a";
+  o.progress = ProgressMode::kSilent;
+  o.env_config = smooth;
+  const auto runner = [](int) { return std::make_unique<ScriptedRunner>(); };
+  run_benchmark(test_protocol(), runner, o);
+  const std::string manifest = read_file(o.out_dir / "manifest.json");
+  EXPECT_THAT(manifest, ::testing::HasSubstr("\"file\": \"" + smooth.string() + "\""));
+  EXPECT_THAT(manifest, ::testing::HasSubstr(env_config_fingerprint(smooth)));
+  EXPECT_NE(env_config_fingerprint(smooth), env_config_fingerprint(other));
+  o.resume = true;
+  const auto refused = [&](const HarnessOptions& with) {
+    try {
+      run_benchmark(test_protocol(), runner, with);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  HarnessOptions in_other = o, in_default = o;
+  in_other.env_config = other;
+  in_default.env_config.clear();
+  EXPECT_THAT(refused(in_other), ::testing::HasSubstr("was run in env config " + smooth.string()));
+  EXPECT_THAT(refused(in_default), ::testing::HasSubstr("not in the default environment"));
+  write_file_atomic(smooth, "smooth_internal_edges: true  # edited\n");
+  EXPECT_THAT(refused(o), ::testing::HasSubstr("has changed"));
+  // a run in the default environment says so
+  run(test_protocol(), root_ / "b", 1);
+  EXPECT_THAT(read_file(root_ / "b" / "manifest.json"), ::testing::HasSubstr("\"env_config\": null"));
+}
+
 TEST_F(HarnessTest, ResumeWithAnotherPolicyForAMethodIsRefused) {
   run(test_protocol(), root_ / "a", 1);
   Protocol other = test_protocol();
