@@ -1,10 +1,12 @@
 #pragma once
 // Bullet's correction of contacts at a triangle mesh's internal edges, switched on per terrain
-// object. A box (a foot) that sinks into the edge two coplanar triangles share meets each
+// object. A box (a foot) resting across the edge two coplanar triangles share meets each
 // triangle on its own, and the box-triangle test can return the edge's direction instead of the
-// face's: session 21 measured 12 kN of normal force on a foot standing still on the diagonal of
-// a 0.25 ramp, its directions cancelling to 0.8 kN. btAdjustInternalEdgeContacts snaps such a
-// contact's normal to the triangle's own using the btTriangleInfoMap that BulletTerrain builds.
+// face's: a foot across a 0.25 ramp's diagonal is pushed 0.11 off the face's normal (session 22,
+// Env.SmoothInternalEdges...). btAdjustInternalEdgeContacts snaps such a contact's normal to the
+// triangle's own using the btTriangleInfoMap that BulletTerrain builds. It does not rescue a box
+// sunk centimetres deep across the edge (session 21's 12 kN spawn on that ramp): there the
+// corrected normals cancel less, not more.
 
 class btCollisionObject;
 
