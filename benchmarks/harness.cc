@@ -55,6 +55,13 @@ fs::path episodes_file_name(int shard_index, int shard_count) {
          ".csv";
 }
 
+// a fingerprint as it is stored: 16 hex digits
+std::string hex16(std::uint64_t h) {
+  char buf[20];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
 std::string protocol_fingerprint(const Protocol& protocol) {
   std::uint64_t h = mix64(protocol.run_seed);
   for (const EpisodeSpec& s : plan_episodes(protocol)) {
@@ -81,18 +88,14 @@ std::string protocol_fingerprint(const Protocol& protocol) {
     for (double v : s.values) h = mix64(h ^ static_cast<std::uint64_t>(std::llround(v * 1e9)));
     h = mix64(h ^ static_cast<std::uint64_t>(s.backward));
   }
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return hex16(h);
 }
 
 std::string env_config_fingerprint(const fs::path& env_config) {
   if (env_config.empty()) return "";
   std::uint64_t h = mix64(0);
   for (char c : read_file(env_config)) h = mix64(h ^ static_cast<unsigned char>(c));
-  char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return hex16(h);
 }
 
 HarnessResult run_benchmark(const Protocol& protocol, const RunnerFactory& make_runner,

@@ -5,7 +5,6 @@
 // (its settings, environments, rollouts, conditions and command), e.g. the fifth environment of
 // low_obstacles' 3 cm stairs: the row of its episodes.csv with the same key.
 
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
@@ -86,12 +85,8 @@ std::pair<Protocol, EpisodeSpec> episode_to_render(const RenderArgs& a) {
   const int level = p.settings.empty() ? a.level : -1;
   const EpisodeSpec spec =
       planned_episode(p, EpisodeKey{method.name, a.condition, a.type, level, 0, a.env, a.rollout});
-  // only the tile and condition of this episode are built
-  const auto keep_only = [](auto& list, auto keep) {
-    list.erase(std::remove_if(list.begin(), list.end(), [&](const auto& e) { return !keep(e); }),
-               list.end());
-  };
-  keep_only(p.conditions, [&](const EvalCondition& c) { return c.name == a.condition; });
+  // only this episode's condition is built
+  std::erase_if(p.conditions, [&](const EvalCondition& c) { return c.name != a.condition; });
   return {p, spec};
 }
 
@@ -128,7 +123,8 @@ void run_render(const RenderArgs& a) {
     trajectory.write_csv(a.trajectory);
     o.outcome = rec.outcome;
     std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": "
-              << to_string(rec.outcome) << " after " << rec.duration_s << " s, " << rec.distance_m << " m along the track; " << trajectory.rows().size()
+              << to_string(rec.outcome) << " after " << rec.duration_s << " s, " << rec.distance_m
+              << " m along the track; " << trajectory.rows().size()
               << " trajectory rows\n";
     std::cout << a.trajectory << "\n";
     if (a.out.empty()) return;
@@ -138,7 +134,8 @@ void run_render(const RenderArgs& a) {
   }
   const EpisodeVideoResult r = record_episode_video(runner, spec, out, o);
   std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": "
-            << to_string(r.record.outcome) << " after " << r.record.duration_s << " s; " << r.frames << " frame(s) " << a.width << "x"
+            << to_string(r.record.outcome) << " after " << r.record.duration_s << " s; " << r.frames
+            << " frame(s) " << a.width << "x"
             << a.height << " (" << r.codec << ") in " << r.episode_s << " s (render "
             << r.render_s << " s, encode " << r.encode_s << " s)\n";
   std::cout << out.string() << "\n";

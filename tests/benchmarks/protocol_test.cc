@@ -19,13 +19,19 @@ Protocol small(const std::string& extra = "") {
                                          "t.yaml"));
 }
 
-std::string error_of(const std::string& yaml) {
+// the message of what `f` throws, "" when it does not throw
+template <class F>
+std::string thrown_by(F f) {
   try {
-    read_protocol(ConfigNode::parse(yaml, "p.yaml"));
+    f();
   } catch (const std::exception& e) {
     return e.what();
   }
   return "";
+}
+
+std::string error_of(const std::string& yaml) {
+  return thrown_by([&] { read_protocol(ConfigNode::parse(yaml, "p.yaml")); });
 }
 
 TEST(Protocol, PlanCountsAndCanonicalOrder) {
@@ -101,12 +107,7 @@ TEST(Protocol, ShardsPartitionThePlan) {
 }
 
 std::string planning_error(const Protocol& p, const EpisodeKey& key) {
-  try {
-    planned_episode(p, key);
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
+  return thrown_by([&] { planned_episode(p, key); });
 }
 
 // `render --protocol` replays one episode of a run: the planned episode of a key is the plan's
