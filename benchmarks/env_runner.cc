@@ -1,5 +1,6 @@
 #include "benchmarks/env_runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -61,6 +62,8 @@ EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
   rec.key = k;
   Termination end = Termination::kNone;
   Eigen::VectorXd action(kNumActions);
+  const double direction = spec.command_vx_mps < 0 ? -1.0 : 1.0;
+  double max_progress_m = 0.0;  // the spawn is progress 0
   while (end == Termination::kNone) {
     env_.write_observation(inputs.fields, 0, &obs_);
     const PolicyResult pr = policy.act_mean(obs_, &actions_);
@@ -72,6 +75,7 @@ EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
     if (observer) observer({env_, obs_, policy, false});
     for (int i = 0; i < kNumActions; ++i) action(i) = actions_.actions.data[static_cast<std::size_t>(i)];
     end = env_.step(action).termination;
+    max_progress_m = std::max(max_progress_m, env_.progress_m() * direction);
   }
   if (observer) observer({env_, obs_, policy, true});
   switch (end) {
@@ -86,7 +90,8 @@ EpisodeRecord EnvEpisodeRunner::run_observed(const EpisodeSpec& spec,
     case Termination::kNone: break;  // policy fault, set above
   }
   const EpisodeStats& s = env_.stats();
-  rec.distance_m = env_.progress_m() * (spec.command_vx_mps < 0 ? -1.0 : 1.0);
+  rec.distance_m = env_.progress_m() * direction;
+  rec.max_progress_m = max_progress_m;
   rec.duration_s = env_.state().time_s;
   rec.mean_velocity_error_mps = s.steps ? s.velocity_error_sum / s.steps : 0.0;
   rec.illegal_contact_ratio = s.steps ? static_cast<double>(s.illegal_contact_steps) / s.steps : 0.0;

@@ -56,7 +56,11 @@ struct EpisodeSpec {
 struct EpisodeRecord {
   EpisodeKey key;
   EpisodeEnd outcome = EpisodeEnd::kTimeout;
-  double distance_m = 0.0;                  // progress along the track's direction
+  double distance_m = 0.0;                  // progress along the track's direction at the end
+  // The greatest progress along the track's direction at any control step: a policy that climbs
+  // three treads and walks back down ends near its start but got this far. NaN when the episode
+  // was read from an episodes.csv written before the column existed (session 23).
+  double max_progress_m = 0.0;
   double duration_s = 0.0;                  // simulated time until the episode ended
   double mean_velocity_error_mps = 0.0;     // |v_xy - v_cmd| averaged over the episode
   double illegal_contact_ratio = 0.0;       // fraction of control steps with illegal contact

@@ -35,12 +35,21 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
+// The header before session 23 added max_progress_m: still read (that column then NaN), so that
+// the committed results of earlier sessions stay comparable; never written.
+const std::string& episodes_csv_header_without_max_progress() {
+  static const std::string header =
+      "method,condition,terrain,level,seed,env,rollout,outcome,distance_m,duration_s,"
+      "mean_velocity_error_mps,illegal_contact_ratio,note";
+  return header;
+}
+
 }  // namespace
 
 const std::string& episodes_csv_header() {
   static const std::string header =
       "method,condition,terrain,level,seed,env,rollout,outcome,distance_m,duration_s,"
-      "mean_velocity_error_mps,illegal_contact_ratio,note";
+      "mean_velocity_error_mps,illegal_contact_ratio,max_progress_m,note";
   return header;
 }
 
@@ -55,7 +64,7 @@ std::string format_episodes_csv(std::vector<EpisodeRecord> records) {
         << "," << k.env << "," << k.rollout << "," << to_string(r.outcome) << ","
         << format_number(r.distance_m) << "," << format_number(r.duration_s) << ","
         << format_number(r.mean_velocity_error_mps) << "," << format_number(r.illegal_contact_ratio)
-        << "," << sanitize(r.note) << "\n";
+        << "," << format_number(r.max_progress_m) << "," << sanitize(r.note) << "\n";
   }
   return out.str();
 }
@@ -73,10 +82,14 @@ std::vector<EpisodeRecord> read_episodes_csv(const std::filesystem::path& path) 
 std::vector<EpisodeRecord> parse_episodes_csv(std::istream& in, const std::string& source) {
   const std::filesystem::path path(source);  // only names the source in messages
   std::string line;
-  if (!std::getline(in, line) || line != episodes_csv_header()) {
+  if (!std::getline(in, line) ||
+      (line != episodes_csv_header() && line != episodes_csv_header_without_max_progress())) {
     throw std::runtime_error(path.string() + ":1: expected the header '" + episodes_csv_header() +
-                             "'");
+                             "' (or the one before max_progress_m, '" +
+                             episodes_csv_header_without_max_progress() + "')");
   }
+  const bool has_max_progress = line == episodes_csv_header();
+  const std::size_t columns = has_max_progress ? 14 : 13;
   std::vector<EpisodeRecord> records;
   int line_no = 1;
   while (std::getline(in, line)) {
@@ -86,9 +99,10 @@ std::vector<EpisodeRecord> parse_episodes_csv(std::istream& in, const std::strin
     const auto where = [&](const char* column) {
       return path.string() + ":" + std::to_string(line_no) + ": column '" + column + "': ";
     };
-    if (f.size() != 13) {
-      throw std::runtime_error(path.string() + ":" + std::to_string(line_no) +
-                               ": expected 13 columns, got " + std::to_string(f.size()));
+    if (f.size() != columns) {
+      throw std::runtime_error(path.string() + ":" + std::to_string(line_no) + ": expected " +
+                               std::to_string(columns) + " columns, got " +
+                               std::to_string(f.size()));
     }
     const auto to_int = [&](const std::string& s, const char* column) {
       try {
@@ -121,7 +135,8 @@ std::vector<EpisodeRecord> parse_episodes_csv(std::istream& in, const std::strin
     r.duration_s = to_double(f[9], "duration_s");
     r.mean_velocity_error_mps = to_double(f[10], "mean_velocity_error_mps");
     r.illegal_contact_ratio = to_double(f[11], "illegal_contact_ratio");
-    r.note = f[12];
+    r.max_progress_m = has_max_progress ? to_double(f[12], "max_progress_m") : std::nan("");
+    r.note = f[columns - 1];
     records.push_back(std::move(r));
   }
   return records;

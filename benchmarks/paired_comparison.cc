@@ -38,10 +38,41 @@ std::string method_of(const std::vector<EpisodeRecord>& records, std::string wan
   return wanted;
 }
 
+// Mean, and the standard error of the mean of B - A, of one quantity over pairs.
+struct PairedMeans {
+  std::size_t n = 0;
+  double a_sum = 0.0, b_sum = 0.0, diff_sum = 0.0, diff_sq_sum = 0.0;
+
+  void add(double a, double b) {
+    ++n;
+    a_sum += a;
+    b_sum += b;
+    diff_sum += b - a;
+    diff_sq_sum += (b - a) * (b - a);
+  }
+  // Writes the means of A and B, of B - A, and its standard error (0 below 2 pairs); NaN for none.
+  void finish(double* a_mean, double* b_mean, double* diff_mean, double* diff_se) const {
+    if (n == 0) {
+      *a_mean = *b_mean = *diff_mean = *diff_se = std::nan("");
+      return;
+    }
+    const double count = static_cast<double>(n);
+    *a_mean = a_sum / count;
+    *b_mean = b_sum / count;
+    *diff_mean = diff_sum / count;
+    *diff_se = 0.0;
+    if (n >= 2) {
+      const double var =
+          std::max(0.0, (diff_sq_sum - count * *diff_mean * *diff_mean) / (count - 1.0));
+      *diff_se = std::sqrt(var / count);
+    }
+  }
+};
+
 // Sums of one group of pairs.
 struct Accumulator {
   PairedComparison row;
-  double diff_sum = 0.0, diff_sq_sum = 0.0;
+  PairedMeans distance, max_progress;
 
   void add(const EpisodeRecord& a, const EpisodeRecord& b) {
     PairedComparison& r = row;
@@ -57,26 +88,21 @@ struct Accumulator {
     r.falls_b += fb;
     r.falls_added += !fa && fb;
     r.falls_removed += fa && !fb;
-    r.distance_a_m += a.distance_m;
-    r.distance_b_m += b.distance_m;
-    const double d = b.distance_m - a.distance_m;
-    diff_sum += d;
-    diff_sq_sum += d * d;
+    distance.add(a.distance_m, b.distance_m);
+    if (std::isfinite(a.max_progress_m) && std::isfinite(b.max_progress_m)) {
+      max_progress.add(a.max_progress_m, b.max_progress_m);
+    }
   }
 
   PairedComparison finish() const {
     PairedComparison r = row;
     r.success_p = mcnemar_exact_p(r.success_lost, r.success_gained);
     r.fall_p = mcnemar_exact_p(r.falls_added, r.falls_removed);
+    r.progress_pairs = max_progress.n;
+    max_progress.finish(&r.max_progress_a_m, &r.max_progress_b_m, &r.max_progress_diff_m,
+                        &r.max_progress_diff_se_m);
     if (r.pairs == 0) return r;
-    const double n = static_cast<double>(r.pairs);
-    r.distance_a_m /= n;
-    r.distance_b_m /= n;
-    r.distance_diff_m = diff_sum / n;
-    if (r.pairs >= 2) {
-      const double var = std::max(0.0, (diff_sq_sum - n * r.distance_diff_m * r.distance_diff_m) / (n - 1.0));
-      r.distance_diff_se_m = std::sqrt(var / n);
-    }
+    distance.finish(&r.distance_a_m, &r.distance_b_m, &r.distance_diff_m, &r.distance_diff_se_m);
     return r;
   }
 };
@@ -159,14 +185,18 @@ std::string paired_comparison_csv(const PairedComparisonResult& result) {
   std::ostringstream out;
   out << "terrain,pairs,identical,successes_a,successes_b,success_lost,success_gained,success_mcnemar_p,"
          "falls_a,falls_b,falls_added,falls_removed,fall_mcnemar_p,distance_a_m,distance_b_m,"
-         "distance_diff_m,distance_diff_se_m\n";
+         "distance_diff_m,distance_diff_se_m,progress_pairs,max_progress_a_m,max_progress_b_m,"
+         "max_progress_diff_m,max_progress_diff_se_m\n";
   for (const PairedComparison& r : result.rows) {
     out << r.terrain << "," << r.pairs << "," << r.identical << "," << r.successes_a << ","
         << r.successes_b << "," << r.success_lost << "," << r.success_gained << ","
         << format_p_value(r.success_p) << "," << r.falls_a << "," << r.falls_b << ","
         << r.falls_added << "," << r.falls_removed << "," << format_p_value(r.fall_p) << ","
         << format_fixed(r.distance_a_m, 3) << "," << format_fixed(r.distance_b_m, 3) << ","
-        << format_fixed(r.distance_diff_m, 3) << "," << format_fixed(r.distance_diff_se_m, 3) << "\n";
+        << format_fixed(r.distance_diff_m, 3) << "," << format_fixed(r.distance_diff_se_m, 3) << ","
+        << r.progress_pairs << "," << format_fixed(r.max_progress_a_m, 3) << ","
+        << format_fixed(r.max_progress_b_m, 3) << "," << format_fixed(r.max_progress_diff_m, 3)
+        << "," << format_fixed(r.max_progress_diff_se_m, 3) << "\n";
   }
   return out.str();
 }

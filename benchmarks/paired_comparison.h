@@ -29,6 +29,11 @@ struct PairedComparison {
   double distance_a_m = 0.0, distance_b_m = 0.0;  // means over the pairs
   double distance_diff_m = 0.0;     // mean of B - A
   double distance_diff_se_m = 0.0;  // its standard error (sample sd / sqrt(pairs)); 0 below 2
+  // The same for the greatest progress of an episode (EpisodeRecord::max_progress_m), over the
+  // pairs where both sides recorded it (files written before session 23 did not): NaN for none.
+  std::size_t progress_pairs = 0;
+  double max_progress_a_m = 0.0, max_progress_b_m = 0.0;
+  double max_progress_diff_m = 0.0, max_progress_diff_se_m = 0.0;
 };
 
 struct PairedComparisonResult {

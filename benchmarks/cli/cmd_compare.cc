@@ -2,7 +2,8 @@
 // (or two methods of one run) of the same protocol and run seed compared episode by episode
 // (benchmarks/paired_comparison.h): per terrain and in all, the pairs, how many are identical,
 // the successes and falls each side has and the exact McNemar p of their changes, and the mean
-// distance difference B - A with its standard error. A and B are run folders or episodes.csv.
+// distance difference B - A with its standard error, and the same for the greatest progress
+// (over the pairs whose files record it). A and B are run folders or episodes.csv.
 // More pairs (A2 B2: A and B trained with another seed, say) are pooled with the first: each is
 // matched within itself and checked like the first, and the rows count the pairs of all.
 

@@ -124,7 +124,8 @@ void run_render(const RenderArgs& a) {
     o.outcome = rec.outcome;
     std::cerr << "render: " << p.methods[0].name << " on " << episode_name(p, spec) << ": "
               << to_string(rec.outcome) << " after " << rec.duration_s << " s, " << rec.distance_m
-              << " m along the track; " << trajectory.rows().size()
+              << " m along the track (at most " << rec.max_progress_m << " m); "
+              << trajectory.rows().size()
               << " trajectory rows\n";
     std::cout << a.trajectory << "\n";
     if (a.out.empty()) return;

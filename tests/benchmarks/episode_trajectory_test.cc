@@ -46,6 +46,11 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_NEAR(rows[i].time_s, i * dt, 1e-9) << i;
   // the record's distance is the progress along +x from the first row to the last
   EXPECT_NEAR(rows.back().base_W.x() - rows.front().base_W.x(), rec.distance_m, 1e-9);
+  // and its greatest progress the farthest row
+  double farthest_m = 0;
+  for (const auto& row : rows) farthest_m = std::max(farthest_m, row.base_W.x() - rows.front().base_W.x());
+  EXPECT_NEAR(rec.max_progress_m, farthest_m, 1e-9);
+  EXPECT_GT(rec.max_progress_m, rec.distance_m + 0.01) << "this episode's fall ends short of its farthest point";
   EXPECT_GT(rows.front().base_W.z(), 0.5) << "standing at the start";
   // yaw, pitch and roll give back the base's rotation; it spawns level and ends a fall tilted
   ASSERT_EQ(base_rotation_W.size(), rows.size());

@@ -84,7 +84,39 @@ TEST(PairedComparison, CountsTheChangesOfEachPairAndTheirStatistics) {
   EXPECT_EQ(r.unpaired_b, 2u);  // its twin and stones, which A does not have
 
   const std::string csv = paired_comparison_csv(r);
-  EXPECT_THAT(csv, HasSubstr("stairs,4,2,1,1,0,0,1.0000,2,2,1,1,1.0000,3.750,4.250,0.500,0.866\n"));
+  EXPECT_THAT(csv, HasSubstr("stairs,4,2,1,1,0,0,1.0000,2,2,1,1,1.0000,3.750,4.250,0.500,0.866,"
+                              "4,0.000,0.000,0.000,0.000\n"));
+}
+
+// The greatest progress is compared over the pairs where both sides recorded it; an episode read
+// from a file written before the column existed (NaN) leaves its pair out of those columns only.
+TEST(PairedComparison, GreatestProgressIsComparedWhereBothSidesRecordedIt) {
+  std::vector<EpisodeRecord> a = {record("x", "stairs", 0, T, 0.1, 20),
+                                  record("x", "stairs", 1, F, 1.0, 5),
+                                  record("x", "stairs", 2, T, 2.0, 20)};
+  std::vector<EpisodeRecord> b = {record("y", "stairs", 0, T, 0.2, 20),
+                                  record("y", "stairs", 1, T, 2.0, 20),
+                                  record("y", "stairs", 2, S, 8.0, 12)};
+  a[0].max_progress_m = 2.0;
+  a[1].max_progress_m = 3.0;
+  a[2].max_progress_m = std::nan("");
+  b[0].max_progress_m = 2.5;
+  b[1].max_progress_m = 4.5;
+  b[2].max_progress_m = 8.0;
+  const PairedComparison all = compare_episodes(a, "", b, "").rows.back();
+  EXPECT_EQ(all.pairs, 3u);
+  EXPECT_EQ(all.progress_pairs, 2u);
+  EXPECT_DOUBLE_EQ(all.max_progress_a_m, 2.5);
+  EXPECT_DOUBLE_EQ(all.max_progress_b_m, 3.5);
+  EXPECT_DOUBLE_EQ(all.max_progress_diff_m, 1.0);
+  EXPECT_NEAR(all.max_progress_diff_se_m, 0.5, 1e-12);  // diffs 0.5, 1.5: sd 0.707 / sqrt 2
+  EXPECT_NEAR(all.distance_diff_m, (0.1 + 1.0 + 6.0) / 3.0, 1e-12);  // the end: all three pairs
+
+  for (auto& r : a) r.max_progress_m = std::nan("");
+  const PairedComparisonResult none = compare_episodes(a, "", b, "");
+  EXPECT_EQ(none.rows.back().progress_pairs, 0u);
+  EXPECT_TRUE(std::isnan(none.rows.back().max_progress_diff_m));
+  EXPECT_THAT(paired_comparison_csv(none), HasSubstr(",0,nan,nan,nan,nan\n"));
 }
 
 TEST(PairedComparison, TenNewFallsInTenPairsAreSignificant) {

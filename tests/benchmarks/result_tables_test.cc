@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "benchmarks/episodes_csv.h"
@@ -34,6 +35,35 @@ TEST(ResultTables, EpisodesCsvRoundTripsByteForByte) {
   const auto text = format_episodes_csv(records);
   EXPECT_EQ(format_episodes_csv(read_episodes_csv(path)), text);
   EXPECT_EQ(lines(text).size(), 12u);
+}
+
+// Files written before session 23 have no max_progress_m: they are read with it NaN (not
+// recorded) and written back in the new format; a header of neither kind is refused.
+TEST(ResultTables, EpisodesCsvWithoutGreatestProgressReadsItAsNotRecorded) {
+  std::istringstream old_file(
+      "method,condition,terrain,level,seed,env,rollout,outcome,distance_m,duration_s,"
+      "mean_velocity_error_mps,illegal_contact_ratio,note\n"
+      "blind,nominal,stairs,9,0,1,0,fall,2.000000,3.000000,0.600000,0.500000,slipped\n");
+  const auto records = parse_episodes_csv(old_file, "old.csv");
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_TRUE(std::isnan(records[0].max_progress_m));
+  EXPECT_EQ(records[0].distance_m, 2.0);
+  EXPECT_EQ(records[0].illegal_contact_ratio, 0.5);
+  EXPECT_EQ(records[0].note, "slipped");
+  EXPECT_EQ(lines(format_episodes_csv(records)).at(1),
+            "blind,nominal,stairs,9,0,1,0,fall,2.000000,3.000000,0.600000,0.500000,nan,slipped");
+
+  const auto hand = hand_records();
+  EXPECT_EQ(hand.at(1).max_progress_m, 2.6);  // a fall 2.0 m on that had been 2.6 m on
+
+  std::istringstream neither("method,terrain,outcome\n");
+  try {
+    parse_episodes_csv(neither, "bad.csv");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("bad.csv:1: expected the header"));
+    EXPECT_THAT(e.what(), HasSubstr("max_progress_m,note"));
+  }
 }
 
 TEST(ResultTables, SimSuccessFromHandWrittenEpisodes) {
@@ -109,15 +139,30 @@ TEST(ResultTables, AblationMetricsAverageTheEpisodes) {
 
 TEST(ResultTables, MalformedEpisodesFileNamesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "unipoint_bad_episodes.csv";
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,x,0,success,1,1,0,0,\n");
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,x,0,success,1,1,0,0,1,\n");
   try {
     read_episodes_csv(path);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr(":2: column 'env': expected an integer, got 'x'"));
   }
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,flew,1,1,0,0,\n");
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,flew,1,1,0,0,1,\n");
   EXPECT_THROW(read_episodes_csv(path), std::runtime_error);
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,fall,1,1,0,0,far,\n");
+  try {
+    read_episodes_csv(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(":2: column 'max_progress_m': expected a number, got 'far'"));
+  }
+  // a row of the old width under the new header
+  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,fall,1,1,0,0,\n");
+  try {
+    read_episodes_csv(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(":2: expected 14 columns, got 13"));
+  }
   std::filesystem::remove(path);
 }
 
