@@ -16,6 +16,12 @@ cmake --build --preset release
 
 out=build/quick
 reference=results/quick
+# a run written before episodes.csv had max_progress_m (session 23) would resume with that column
+# "nan" in its finished rows and never equal the reference: it is run again from the start
+if [ -f "$out/episodes.csv" ] && ! head -1 "$out/episodes.csv" | grep -q ',max_progress_m,'; then
+  echo "quickstart: $out/episodes.csv predates the max_progress_m column; running it again"
+  rm -rf "$out"
+fi
 mkdir -p "$out"
 bin=build/release/unipoint
 "$bin" --version | tee "$out/version.txt"
