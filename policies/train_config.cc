@@ -131,6 +131,25 @@ TrainConfig read_train_config(const ConfigNode& node) {
         }
       }
     }
+    if (auto weights = cr.child("terrain_weights")) {
+      // a type the map does not name keeps its weight of 1
+      if (!weights->is_map())
+        weights->fail("expected a map from terrain type to its weight, e.g. {stairs: 3}");
+      for (const std::string& name : weights->keys()) {
+        TerrainType type{};
+        try {
+          type = parse_terrain_type(name);
+        } catch (const std::runtime_error& e) {
+          weights->fail_key(name, e.what());
+        }
+        const int w = weights->find(name)->as<int>();
+        if (w < 0) weights->fail_key(name, "expected a weight of 0 or more, got " + std::to_string(w));
+        c.curriculum.type_weights[static_cast<std::size_t>(terrain_index(type))] = w;
+      }
+      int total = 0;
+      for (int w : c.curriculum.type_weights) total += w;
+      if (total == 0) weights->fail("every terrain type has weight 0; expected at least one above 0");
+    }
     cr.finish();
     if (c.curriculum.max_initial_level < 0 || c.curriculum.max_initial_level >= kNumLevels)
       n->fail_key("max_initial_level", "expected a level in [0, 9]");

@@ -5,6 +5,32 @@
 
 namespace unipoint {
 
+std::vector<TerrainType> terrain_type_cycle(const std::array<int, kNumTerrainTypes>& type_weights) {
+  int total = 0;
+  for (int t = 0; t < kNumTerrainTypes; ++t) {
+    const int w = type_weights[static_cast<std::size_t>(t)];
+    if (w < 0) {
+      throw std::invalid_argument("curriculum: the weight of " +
+                                  std::string(terrain_type_name(kAllTerrainTypes[static_cast<std::size_t>(t)])) +
+                                  " is " + std::to_string(w) + "; expected 0 or more");
+    }
+    total += w;
+  }
+  if (total == 0) throw std::invalid_argument("curriculum: every terrain type's weight is 0");
+  std::vector<TerrainType> cycle;
+  std::array<long, kNumTerrainTypes> credit{};
+  for (int slot = 0; slot < total; ++slot) {
+    std::size_t pick = 0;
+    for (std::size_t t = 0; t < credit.size(); ++t) {
+      credit[t] += type_weights[t];
+      if (credit[t] > credit[pick]) pick = t;
+    }
+    credit[pick] -= total;
+    cycle.push_back(kAllTerrainTypes[pick]);
+  }
+  return cycle;
+}
+
 TerrainCurriculum::TerrainCurriculum(int num_envs, const CurriculumConfig& config,
                                      RandomEngine& rng, int first_env)
     : config_(config) {
@@ -17,11 +43,13 @@ TerrainCurriculum::TerrainCurriculum(int num_envs, const CurriculumConfig& confi
   if (!(config.demote_fraction > 0.0 && config.demote_fraction <= 1.0)) {
     throw std::invalid_argument("curriculum: demote_fraction must lie in (0, 1]");
   }
+  const std::vector<TerrainType> cycle = terrain_type_cycle(config.type_weights);
+  const std::size_t period = cycle.size();
   types_.resize(num_envs);
   levels_.resize(num_envs);
   for (int e = 0; e < first_env; ++e) (void)uniform_index(rng, config.max_initial_level + 1);
   for (int e = 0; e < num_envs; ++e) {
-    types_[e] = kAllTerrainTypes[(first_env + e) % kNumTerrainTypes];
+    types_[e] = cycle[static_cast<std::size_t>(first_env + e) % period];
     levels_[e] = static_cast<int>(uniform_index(rng, config.max_initial_level + 1));
   }
 }

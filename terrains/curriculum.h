@@ -7,9 +7,11 @@
 //   at the top level and passed the midpoint         -> a uniformly random level 0..9
 //
 // An episode whose commanded distance is (near) zero -- a standing-still command -- is never
-// demoted: standing still is what it was asked to do. The type of an environment never changes
-// (environment i walks type i mod 8), as in the paper's grid of columns.
+// demoted: standing still is what it was asked to do. The type of an environment never changes,
+// as in the paper's grid of columns: environment i walks type i mod 8, or with type weights the
+// i-th type of their weighted round robin (terrain_type_cycle below).
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -27,7 +29,18 @@ struct CurriculumConfig {
   // The training grid's own level 0 of some difficulty parameters (LevelZeroValues); the levels
   // the rule moves between are then that grid's. Empty: the paper's.
   LevelZeroValues level0_values;
+  // How many environments of each type (kAllTerrainTypes order) per cycle of the round robin:
+  // all 1 is the paper's equal grid; {stairs: 3} gives stairs three columns for every other
+  // type's one (legged_gym's terrain proportions); 0 leaves a type out. Not all 0.
+  std::array<int, kNumTerrainTypes> type_weights = {1, 1, 1, 1, 1, 1, 1, 1};
 };
+
+// One cycle of the weighted round robin: type t appears type_weights[t] times, spread as evenly
+// as a smooth weighted round robin spreads them (each slot goes to the type furthest behind its
+// share, the first in kAllTerrainTypes order on a tie), so that any run of consecutive
+// environments -- one MPI rank's, one thread's -- holds every type near its share. Equal weights
+// give kAllTerrainTypes in order. Throws std::invalid_argument on a negative weight or all 0.
+std::vector<TerrainType> terrain_type_cycle(const std::array<int, kNumTerrainTypes>& type_weights);
 
 // What the curriculum needs from a finished episode (any ending: goal, fall, timeout).
 struct EpisodeOutcome {

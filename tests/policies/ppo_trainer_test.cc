@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -159,6 +160,22 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(hard.find("step_height"), std::string::npos) << hard;
   EXPECT_NE(hard.find("easy side"), std::string::npos) << hard;
   EXPECT_NE(message("curriculum:\n  level0_values: 0.03\n").find("level0_values"), std::string::npos);
+  // terrain weights by type name; the types not named keep 1; bad names, negative weights and
+  // all-zero weights fail naming what is wrong
+  const TrainConfig stairs3 = read_train_config(
+      ConfigNode::parse("curriculum:\n  terrain_weights:\n    stairs: 3\n    barrier: 0\n", "t"));
+  EXPECT_EQ(stairs3.curriculum.type_weights, (std::array<int, kNumTerrainTypes>{3, 1, 1, 1, 1, 1, 1, 0}));
+  EXPECT_EQ(read_train_config(ConfigNode::parse("num_envs: 3\n", "t")).curriculum.type_weights,
+            (std::array<int, kNumTerrainTypes>{1, 1, 1, 1, 1, 1, 1, 1}));
+  const std::string stair = message("curriculum:\n  terrain_weights:\n    stair: 3\n");
+  EXPECT_EQ(stair.find("train.yaml:3"), 0u) << stair;
+  EXPECT_NE(stair.find("stairs"), std::string::npos) << stair;  // the valid names are listed
+  EXPECT_NE(message("curriculum:\n  terrain_weights:\n    gap: -1\n").find("0 or more"), std::string::npos);
+  const std::string none = message(
+      "curriculum:\n  terrain_weights: {stairs: 0, platform: 0, gap: 0, slope: 0, discrete: 0, beam: 0, "
+      "stones: 0, barrier: 0}\n");
+  EXPECT_NE(none.find("weight 0"), std::string::npos) << none;
+  EXPECT_NE(message("curriculum:\n  terrain_weights: 3\n").find("terrain_weights"), std::string::npos);
 }
 
 TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <vector>
+
 namespace unipoint {
 namespace {
 
@@ -129,6 +132,44 @@ TEST(Curriculum, ASliceIsThatPartOfTheWholeSet) {
   }
   RandomEngine c = make_stream(9, 0, 0, StreamPurpose::kTerrain);
   EXPECT_THROW(TerrainCurriculum(4, cfg, c, -1), std::invalid_argument);
+}
+
+// Type weights: each type appears its weight's times per cycle, spread evenly; equal weights are
+// the plain round robin the curriculum always had; a slice is still the whole set's part.
+TEST(Curriculum, TypeWeightsGiveEachTypeItsShareOfTheEnvironments) {
+  CurriculumConfig cfg;
+  EXPECT_EQ(terrain_type_cycle(cfg.type_weights),
+            std::vector<TerrainType>(kAllTerrainTypes.begin(), kAllTerrainTypes.end()));
+  cfg.type_weights = {3, 1, 1, 1, 1, 1, 1, 0};  // stairs x3, no barrier: a cycle of 9
+  const std::vector<TerrainType> cycle = terrain_type_cycle(cfg.type_weights);
+  ASSERT_EQ(cycle.size(), 9u);
+  // worked by hand: credits +w each slot, the largest (first on a tie) takes it and pays 9
+  const std::vector<TerrainType> want = {
+      TerrainType::kStairs, TerrainType::kPlatform, TerrainType::kGap,
+      TerrainType::kSlope,  TerrainType::kStairs,   TerrainType::kDiscrete,
+      TerrainType::kBeam,   TerrainType::kStones,   TerrainType::kStairs};
+  EXPECT_EQ(cycle, want);
+
+  RandomEngine a = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+  const TerrainCurriculum whole(36, cfg, a);
+  std::array<int, kNumTerrainTypes> count{};
+  for (int e = 0; e < 36; ++e) ++count[static_cast<std::size_t>(terrain_index(whole.type(e)))];
+  EXPECT_EQ(count, (std::array<int, kNumTerrainTypes>{12, 4, 4, 4, 4, 4, 4, 0}));
+  EXPECT_EQ(whole.level_histogram(TerrainType::kBarrier), std::vector<int>(kNumLevels, 0));
+  RandomEngine b = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+  const TerrainCurriculum slice(10, cfg, b, 13);
+  for (int e = 0; e < 10; ++e) EXPECT_EQ(slice.type(e), whole.type(13 + e)) << e;
+
+  cfg.type_weights = {0, 0, 0, 0, 0, 0, 0, 0};
+  RandomEngine c = make_stream(9, 0, 0, StreamPurpose::kTerrain);
+  EXPECT_THROW(TerrainCurriculum(4, cfg, c), std::invalid_argument);
+  cfg.type_weights = {1, 1, -1, 1, 1, 1, 1, 1};
+  try {
+    terrain_type_cycle(cfg.type_weights);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "curriculum: the weight of gap is -1; expected 0 or more");
+  }
 }
 
 }  // namespace
