@@ -8,6 +8,13 @@
 #include "core/atomic_file.h"
 
 namespace unipoint {
+namespace {
+
+// Pitch and roll of R = Rz(yaw) Ry(pitch) Rx(roll) (rad).
+double pitch_of(const Eigen::Matrix3d& R) { return std::asin(std::clamp(-R(2, 0), -1.0, 1.0)); }
+double roll_of(const Eigen::Matrix3d& R) { return std::atan2(R(2, 1), R(2, 2)); }
+
+}  // namespace
 
 EpisodeObserver TrajectoryRecorder::observer() {
   rows_.clear();
@@ -25,8 +32,8 @@ EpisodeObserver TrajectoryRecorder::observer() {
     r.base_W = s.X_WB.translation();
     r.yaw_rad = s.yaw();
     const Eigen::Matrix3d R = s.X_WB.linear();
-    r.pitch_rad = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-    r.roll_rad = std::atan2(R(2, 1), R(2, 2));
+    r.pitch_rad = pitch_of(R);
+    r.roll_rad = roll_of(R);
     r.velocity_W = s.v_WB_W;
     r.yaw_rate_radps = s.w_WB_W.z();
     r.command = v.env.command();
@@ -46,6 +53,8 @@ EpisodeObserver TrajectoryRecorder::observer() {
                                        : std::numeric_limits<double>::quiet_NaN());
       r.foot_contact.push_back(foot.contact ? 1 : 0);
       r.contact_force_W.push_back(foot.contact_force_W);
+      r.sole_pitch_rad.push_back(pitch_of(foot.X_WF.linear()));
+      r.sole_roll_rad.push_back(roll_of(foot.X_WF.linear()));
     }
     rows_.push_back(r);
   };
@@ -59,7 +68,7 @@ std::string TrajectoryRecorder::csv() const {
   for (const std::string& name : joint_names_) out += ",tau_" + name + "_nm";
   for (const std::string& foot : foot_names_) {
     for (const char* column : {"_sole_x_m", "_sole_y_m", "_sole_z_m", "_clearance_m", "_contact",
-                               "_force_x_n", "_force_y_n", "_force_z_n"})
+                               "_force_x_n", "_force_y_n", "_force_z_n", "_pitch_rad", "_roll_rad"})
       out += "," + foot + column;
   }
   out += '\n';
@@ -81,6 +90,7 @@ std::string TrajectoryRecorder::csv() const {
       out += std::isnan(r.sole_clearance_m[f]) ? std::string(",nan") : ',' + format_fixed(r.sole_clearance_m[f], 6);
       out += r.foot_contact[f] ? ",1" : ",0";
       for (int k = 0; k < 3; ++k) out += ',' + format_fixed(r.contact_force_W[f](k), 6);
+      out += ',' + format_fixed(r.sole_pitch_rad[f], 6) + ',' + format_fixed(r.sole_roll_rad[f], 6);
     }
     out += '\n';
   }

@@ -43,6 +43,10 @@ struct TrajectoryRow {
   // the terrain's normal forces on the foot, mean over the control step (N; FootState's
   // contact_force_W): vertical on level ground, horizontal against a riser (feet_stumble)
   std::vector<Eigen::Vector3d> contact_force_W;
+  // the sole frame's pitch and roll, z-y-x angles as the base's (rad): pitch positive toe down,
+  // so a foot put down heel first, or left heel-low across a step's edge, reads negative; on a
+  // step's corner the contact pushes along the sole's normal, backward under a toe-up sole
+  std::vector<double> sole_pitch_rad, sole_roll_rad;
 };
 
 class TrajectoryRecorder {
@@ -68,7 +72,8 @@ class TrajectoryRecorder {
   // command_yaw_rate_radps", then "q_<joint>_rad" per driven joint, then "tau_<joint>_nm" per
   // driven joint, then per foot
   // "<foot>_sole_x_m,<foot>_sole_y_m,<foot>_sole_z_m,<foot>_clearance_m,<foot>_contact,
-  // <foot>_force_x_n,<foot>_force_y_n,<foot>_force_z_n"; a row per step with 6 decimals (contact
+  // <foot>_force_x_n,<foot>_force_y_n,<foot>_force_z_n,<foot>_pitch_rad,<foot>_roll_rad"; a row
+  // per step with 6 decimals (contact
   // 0 or 1, a clearance without terrain below "nan").
   std::string csv() const;
   // csv(), written atomically.

@@ -33,11 +33,14 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   // the base's orientation beside each row, to check the rows' angles against
   std::vector<Eigen::Matrix3d> base_rotation_W;
   std::vector<Eigen::VectorXd> tau_driven;
+  std::vector<std::vector<Eigen::Matrix3d>> sole_rotation_W;
   const EpisodeObserver record = trajectory.observer();
   const EpisodeRecord rec = runner.run_observed(spec, [&](const EpisodeStepView& v) {
     record(v);
     base_rotation_W.push_back(v.env.state().X_WB.linear());
     tau_driven.push_back(v.env.state().tau_driven);
+    sole_rotation_W.emplace_back();
+    for (const FootState& foot : v.env.state().feet) sole_rotation_W.back().push_back(foot.X_WF.linear());
   });
   const auto& rows = trajectory.rows();
   // the state of each action, then the last state: steps + 1 rows, 20 ms apart
@@ -63,6 +66,25 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
     tilt_rad = std::max({tilt_rad, std::abs(rows[i].pitch_rad), std::abs(rows[i].roll_rad)});
   }
   EXPECT_LT(std::abs(rows.front().pitch_rad) + std::abs(rows.front().roll_rad), 0.02);
+  // each sole's pitch and roll, with the yaw its rotation has, give back that rotation; the soles
+  // stand level at the spawn and tilt at some step of the fall
+  double sole_tilt_rad = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].sole_pitch_rad.size(), sole_rotation_W[i].size());
+    for (std::size_t f = 0; f < sole_rotation_W[i].size(); ++f) {
+      const Eigen::Matrix3d& Rf = sole_rotation_W[i][f];
+      const double yaw = std::atan2(Rf(1, 0), Rf(0, 0));
+      const Eigen::Matrix3d rebuilt = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                       Eigen::AngleAxisd(rows[i].sole_pitch_rad[f], Eigen::Vector3d::UnitY()) *
+                                       Eigen::AngleAxisd(rows[i].sole_roll_rad[f], Eigen::Vector3d::UnitX())).toRotationMatrix();
+      ASSERT_LT((rebuilt - Rf).norm(), 1e-9) << "foot " << f << ", t = " << rows[i].time_s;
+      if (i == 0) {
+        EXPECT_LT(std::abs(rows[i].sole_pitch_rad[f]) + std::abs(rows[i].sole_roll_rad[f]), 0.02) << f;
+      }
+      sole_tilt_rad = std::max({sole_tilt_rad, std::abs(rows[i].sole_pitch_rad[f]), std::abs(rows[i].sole_roll_rad[f])});
+    }
+  }
+  EXPECT_GT(sole_tilt_rad, 0.05);
   ASSERT_EQ(rec.outcome, EpisodeEnd::kFall);
   EXPECT_GT(tilt_rad, 0.3) << "a fall tilts the base";
   // the fixed command's velocities, and a yaw rate that holds the +x heading at every row
@@ -101,10 +123,12 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("time_s,x_m,y_m,z_m,yaw_rad,pitch_rad,roll_rad,vx_mps,", 0), 0u) << line;
   EXPECT_NE(line.find(",command_yaw_rate_radps,q_left_hip_pitch_joint_rad,"), std::string::npos) << line;
-  const int foot_columns = 8 * static_cast<int>(robot.config.feet.size());
+  const int foot_columns = 10 * static_cast<int>(robot.config.feet.size());
   EXPECT_EQ(std::count(line.begin(), line.end(), ','), 13 + 2 * robot.num_actions() + foot_columns - 1) << line;
   EXPECT_NE(line.find(",q_" + trajectory.joint_names().back() + "_rad,tau_" + trajectory.joint_names().front() + "_nm,"), std::string::npos) << line;
   EXPECT_NE(line.find(",tau_" + trajectory.joint_names().back() + "_nm," + robot.config.feet[0] + "_sole_x_m,"), std::string::npos) << line;
+  const std::string& last_foot = robot.config.feet.back();
+  EXPECT_TRUE(line.ends_with("," + last_foot + "_force_z_n," + last_foot + "_pitch_rad," + last_foot + "_roll_rad")) << line;
   std::size_t n = 0;
   while (std::getline(csv, line)) {
     last = line;
@@ -114,7 +138,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   const std::size_t comma = last.find(',');
   EXPECT_NEAR(std::stod(last.substr(comma + 1)), rows.back().base_W.x(), 1e-6);
   EXPECT_EQ(std::count(last.begin(), last.end(), ','), 13 + 2 * robot.num_actions() + foot_columns - 1) << last;
-  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().contact_force_W.back().z(), 1e-6);
+  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), rows.back().sole_roll_rad.back(), 1e-6);
 }
 
 // The soles and their clearance over the terrain below: on the flat run-up before the first
