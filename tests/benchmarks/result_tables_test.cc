@@ -139,30 +139,23 @@ TEST(ResultTables, AblationMetricsAverageTheEpisodes) {
 
 TEST(ResultTables, MalformedEpisodesFileNamesLineAndColumn) {
   const auto path = std::filesystem::temp_directory_path() / "unipoint_bad_episodes.csv";
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,x,0,success,1,1,0,0,1,\n");
-  try {
-    read_episodes_csv(path);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr(":2: column 'env': expected an integer, got 'x'"));
-  }
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,flew,1,1,0,0,1,\n");
-  EXPECT_THROW(read_episodes_csv(path), std::runtime_error);
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,fall,1,1,0,0,far,\n");
-  try {
-    read_episodes_csv(path);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr(":2: column 'max_progress_m': expected a number, got 'far'"));
-  }
+  // the error of reading a file of the header and one row
+  const auto error_reading = [&](const std::string& row) {
+    write_file_atomic(path, episodes_csv_header() + "\n" + row + "\n");
+    try {
+      read_episodes_csv(path);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_reading("blind,nominal,stairs,9,0,x,0,success,1,1,0,0,1,"),
+              HasSubstr(":2: column 'env': expected an integer, got 'x'"));
+  EXPECT_THAT(error_reading("blind,nominal,stairs,9,0,0,0,flew,1,1,0,0,1,"), HasSubstr(":2: column 'outcome'"));
+  EXPECT_THAT(error_reading("blind,nominal,stairs,9,0,0,0,fall,1,1,0,0,far,"),
+              HasSubstr(":2: column 'max_progress_m': expected a number, got 'far'"));
   // a row of the old width under the new header
-  write_file_atomic(path, episodes_csv_header() + "\nblind,nominal,stairs,9,0,0,0,fall,1,1,0,0,\n");
-  try {
-    read_episodes_csv(path);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_THAT(e.what(), HasSubstr(":2: expected 14 columns, got 13"));
-  }
+  EXPECT_THAT(error_reading("blind,nominal,stairs,9,0,0,0,fall,1,1,0,0,"), HasSubstr(":2: expected 14 columns, got 13"));
   std::filesystem::remove(path);
 }
 
