@@ -143,7 +143,9 @@ TrainConfig read_train_config(const ConfigNode& node) {
           weights->fail_key(name, e.what());
         }
         const int w = weights->find(name)->as<int>();
-        if (w < 0) weights->fail_key(name, "expected a weight of 0 or more, got " + std::to_string(w));
+        if (w < 0 || w > kMaxTerrainWeight)
+          weights->fail_key(name, "expected a weight of 0 to " + std::to_string(kMaxTerrainWeight) +
+                                      ", got " + std::to_string(w));
         c.curriculum.type_weights[static_cast<std::size_t>(terrain_index(type))] = w;
       }
       int total = 0;

@@ -9,10 +9,11 @@ std::vector<TerrainType> terrain_type_cycle(const std::array<int, kNumTerrainTyp
   int total = 0;
   for (int t = 0; t < kNumTerrainTypes; ++t) {
     const int w = type_weights[static_cast<std::size_t>(t)];
-    if (w < 0) {
+    if (w < 0 || w > kMaxTerrainWeight) {
       throw std::invalid_argument("curriculum: the weight of " +
                                   std::string(terrain_type_name(kAllTerrainTypes[static_cast<std::size_t>(t)])) +
-                                  " is " + std::to_string(w) + "; expected 0 or more");
+                                  " is " + std::to_string(w) + "; expected 0 to " +
+                                  std::to_string(kMaxTerrainWeight));
     }
     total += w;
   }

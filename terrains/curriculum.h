@@ -35,11 +35,15 @@ struct CurriculumConfig {
   std::array<int, kNumTerrainTypes> type_weights = {1, 1, 1, 1, 1, 1, 1, 1};
 };
 
+// The largest terrain weight: the cycle below holds the sum of the weights.
+inline constexpr int kMaxTerrainWeight = 1000;
+
 // One cycle of the weighted round robin: type t appears type_weights[t] times, spread as evenly
 // as a smooth weighted round robin spreads them (each slot goes to the type furthest behind its
 // share, the first in kAllTerrainTypes order on a tie), so that any run of consecutive
 // environments -- one MPI rank's, one thread's -- holds every type near its share. Equal weights
-// give kAllTerrainTypes in order. Throws std::invalid_argument on a negative weight or all 0.
+// give kAllTerrainTypes in order. Throws std::invalid_argument on a weight outside
+// [0, kMaxTerrainWeight] or all 0.
 std::vector<TerrainType> terrain_type_cycle(const std::array<int, kNumTerrainTypes>& type_weights);
 
 // What the curriculum needs from a finished episode (any ending: goal, fall, timeout).

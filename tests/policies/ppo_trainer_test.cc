@@ -170,7 +170,8 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   const std::string stair = message("curriculum:\n  terrain_weights:\n    stair: 3\n");
   EXPECT_EQ(stair.find("train.yaml:3"), 0u) << stair;
   EXPECT_NE(stair.find("stairs"), std::string::npos) << stair;  // the valid names are listed
-  EXPECT_NE(message("curriculum:\n  terrain_weights:\n    gap: -1\n").find("0 or more"), std::string::npos);
+  EXPECT_NE(message("curriculum:\n  terrain_weights:\n    gap: -1\n").find("0 to 1000"), std::string::npos);
+  EXPECT_NE(message("curriculum:\n  terrain_weights:\n    gap: 5000\n").find("got 5000"), std::string::npos);
   const std::string none = message(
       "curriculum:\n  terrain_weights: {stairs: 0, platform: 0, gap: 0, slope: 0, discrete: 0, beam: 0, "
       "stones: 0, barrier: 0}\n");

@@ -168,8 +168,10 @@ TEST(Curriculum, TypeWeightsGiveEachTypeItsShareOfTheEnvironments) {
     terrain_type_cycle(cfg.type_weights);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "curriculum: the weight of gap is -1; expected 0 or more");
+    EXPECT_STREQ(e.what(), "curriculum: the weight of gap is -1; expected 0 to 1000");
   }
+  cfg.type_weights = {1, 1, 1, 1, 1, 1, 1, 1001};
+  EXPECT_THROW(terrain_type_cycle(cfg.type_weights), std::invalid_argument);
 }
 
 }  // namespace
