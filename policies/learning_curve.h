@@ -5,6 +5,7 @@
 // y ranges) and training_card.md (how the checkpoint was made: steps, wall time, machine, seed,
 // curriculum levels, the last iterations' figures). All written atomically at every checkpoint.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -42,6 +43,9 @@ struct TrainingCard {
   std::vector<std::vector<int>> level_histograms;  // per terrain type (paper order): envs per level
   // the training grid's own level 0 (curriculum.level0_values); empty: the paper's levels
   LevelZeroValues level0_values;
+  // environments per terrain type per round-robin cycle (curriculum.terrain_weights); all 1: the
+  // paper's equal grid
+  std::array<int, kNumTerrainTypes> terrain_weights = {1, 1, 1, 1, 1, 1, 1, 1};
   std::vector<TrainingSession> sessions;  // oldest first; none: the section is left out
 };
 

@@ -1034,6 +1034,7 @@ class Trainer {
       }
       for (TerrainType t : kAllTerrainTypes) card.level_histograms.push_back(venv_->curriculum().level_histogram(t));
       card.level0_values = config_.curriculum.level0_values;
+      card.terrain_weights = config_.curriculum.type_weights;
       card.sessions = sessions_;
       write_training_card(options_.out_dir, card);
     }

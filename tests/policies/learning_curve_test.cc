@@ -94,6 +94,24 @@ TEST(TrainingCard, OwnLevelZeroIsNamedBesideTheLevels) {
                             "rising uniformly to the paper's level 9"));
 }
 
+// A run with terrain weights says how many environments each type had per cycle; an equal grid
+// says nothing.
+TEST(TrainingCard, TerrainWeightsAreNamedBesideTheLevels) {
+  const auto dir = fresh_dir("card_weights");
+  write_file_atomic(dir / "log.csv",
+                    "iteration,env_steps,episodes,mean_episode_return,mean_episode_length_s,"
+                    "success_rate,fall_rate,mean_level,train_steps_per_s\n"
+                    "1,100,0,nan,nan,nan,nan,0,1000\n");
+  TrainingCard card;
+  write_training_card(dir, card);
+  EXPECT_THAT(read_file(dir / "training_card.md"), Not(HasSubstr("terrain_weights")));
+  card.terrain_weights = {3, 1, 1, 1, 1, 1, 1, 0};
+  write_training_card(dir, card);
+  EXPECT_THAT(read_file(dir / "training_card.md"),
+              HasSubstr("`curriculum.terrain_weights` gives stairs 3, platform 1, gap 1, slope 1, "
+                        "discrete 1, beam 1, stones 1, barrier 0 environments per cycle"));
+}
+
 TEST(TrainingCard, SessionsTableSaysWhatEachSessionTrainedAndWhatIsNotKnown) {
   const auto dir = fresh_dir("card_sessions");
   write_file_atomic(dir / "log.csv", kLog);
