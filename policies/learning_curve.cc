@@ -268,7 +268,7 @@ void write_training_card(const std::filesystem::path& dir, const TrainingCard& c
     md << ", each rising uniformly to the paper's level 9; the other parameters have the paper's "
           "levels. Benchmarks use the paper's levels.\n";
   }
-  if (c.terrain_weights != std::array<int, kNumTerrainTypes>{1, 1, 1, 1, 1, 1, 1, 1}) {
+  if (c.terrain_weights != kEqualTerrainWeights) {
     // the rows above then hold unequal numbers of environments, unlike the paper's grid
     md << "\nThe environments are not the paper's equal grid: `curriculum.terrain_weights` gives";
     for (std::size_t t = 0; t < kAllTerrainTypes.size(); ++t)

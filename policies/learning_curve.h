@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "terrains/curriculum.h"
 #include "terrains/difficulty_table.h"
 
 namespace unipoint {
@@ -45,7 +46,7 @@ struct TrainingCard {
   LevelZeroValues level0_values;
   // environments per terrain type per round-robin cycle (curriculum.terrain_weights); all 1: the
   // paper's equal grid
-  std::array<int, kNumTerrainTypes> terrain_weights = {1, 1, 1, 1, 1, 1, 1, 1};
+  std::array<int, kNumTerrainTypes> terrain_weights = kEqualTerrainWeights;
   std::vector<TrainingSession> sessions;  // oldest first; none: the section is left out
 };
 

@@ -148,9 +148,11 @@ TrainConfig read_train_config(const ConfigNode& node) {
                                       ", got " + std::to_string(w));
         c.curriculum.type_weights[static_cast<std::size_t>(terrain_index(type))] = w;
       }
-      int total = 0;
-      for (int w : c.curriculum.type_weights) total += w;
-      if (total == 0) weights->fail("every terrain type has weight 0; expected at least one above 0");
+      try {
+        (void)terrain_type_cycle(c.curriculum.type_weights);  // left to refuse: all 0
+      } catch (const std::invalid_argument& e) {
+        weights->fail(std::string(e.what()) + "; expected at least one above 0");
+      }
     }
     cr.finish();
     if (c.curriculum.max_initial_level < 0 || c.curriculum.max_initial_level >= kNumLevels)

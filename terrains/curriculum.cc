@@ -17,7 +17,7 @@ std::vector<TerrainType> terrain_type_cycle(const std::array<int, kNumTerrainTyp
     }
     total += w;
   }
-  if (total == 0) throw std::invalid_argument("curriculum: every terrain type's weight is 0");
+  if (total == 0) throw std::invalid_argument("curriculum: every terrain type has weight 0");
   std::vector<TerrainType> cycle;
   std::array<long, kNumTerrainTypes> credit{};
   for (int slot = 0; slot < total; ++slot) {

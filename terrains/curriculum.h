@@ -21,6 +21,9 @@
 
 namespace unipoint {
 
+// The paper's grid: one environment of each type per cycle of the round robin.
+inline constexpr std::array<int, kNumTerrainTypes> kEqualTerrainWeights = {1, 1, 1, 1, 1, 1, 1, 1};
+
 struct CurriculumConfig {
   int num_levels = kNumLevels;
   int max_initial_level = 0;          // initial levels are uniform in [0, max_initial_level]
@@ -32,7 +35,7 @@ struct CurriculumConfig {
   // How many environments of each type (kAllTerrainTypes order) per cycle of the round robin:
   // all 1 is the paper's equal grid; {stairs: 3} gives stairs three columns for every other
   // type's one (legged_gym's terrain proportions); 0 leaves a type out. Not all 0.
-  std::array<int, kNumTerrainTypes> type_weights = {1, 1, 1, 1, 1, 1, 1, 1};
+  std::array<int, kNumTerrainTypes> type_weights = kEqualTerrainWeights;
 };
 
 // The largest terrain weight: the cycle below holds the sum of the weights.

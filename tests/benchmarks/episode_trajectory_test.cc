@@ -24,6 +24,13 @@ Protocol one_flat_episode() {
   return p;
 }
 
+// Rz(yaw) Ry(pitch) Rx(roll): the z-y-x angles the trajectory's columns are.
+Eigen::Matrix3d rotation_zyx(double yaw, double pitch, double roll) {
+  return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
 TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   const Protocol p = one_flat_episode();
   EnvConfig env;
@@ -59,9 +66,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
   ASSERT_EQ(base_rotation_W.size(), rows.size());
   double tilt_rad = 0;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rows[i].yaw_rad, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(rows[i].pitch_rad, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(rows[i].roll_rad, Eigen::Vector3d::UnitX())).toRotationMatrix();
+    const Eigen::Matrix3d R = rotation_zyx(rows[i].yaw_rad, rows[i].pitch_rad, rows[i].roll_rad);
     ASSERT_LT((R - base_rotation_W[i]).norm(), 1e-9) << "t = " << rows[i].time_s;
     tilt_rad = std::max({tilt_rad, std::abs(rows[i].pitch_rad), std::abs(rows[i].roll_rad)});
   }
@@ -74,9 +79,7 @@ TEST(TrajectoryRecorder, ARowPerStepThatEndsWhereTheEpisodeRecordSays) {
     for (std::size_t f = 0; f < sole_rotation_W[i].size(); ++f) {
       const Eigen::Matrix3d& Rf = sole_rotation_W[i][f];
       const double yaw = std::atan2(Rf(1, 0), Rf(0, 0));
-      const Eigen::Matrix3d rebuilt = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                                       Eigen::AngleAxisd(rows[i].sole_pitch_rad[f], Eigen::Vector3d::UnitY()) *
-                                       Eigen::AngleAxisd(rows[i].sole_roll_rad[f], Eigen::Vector3d::UnitX())).toRotationMatrix();
+      const Eigen::Matrix3d rebuilt = rotation_zyx(yaw, rows[i].sole_pitch_rad[f], rows[i].sole_roll_rad[f]);
       ASSERT_LT((rebuilt - Rf).norm(), 1e-9) << "foot " << f << ", t = " << rows[i].time_s;
       if (i == 0) {
         EXPECT_LT(std::abs(rows[i].sole_pitch_rad[f]) + std::abs(rows[i].sole_roll_rad[f]), 0.02) << f;
