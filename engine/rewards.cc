@@ -5,6 +5,8 @@
 #include <limits>
 #include <regex>
 
+#include "sensors/height_scan.h"
+
 namespace unipoint {
 namespace {
 
@@ -12,7 +14,8 @@ constexpr std::array<std::string_view, kNumRewardTerms> kNames = {
     "lin_vel_xy",      "lin_vel_z",        "yaw_rate",     "foot_sole_scan",   "base_orientation",
     "base_height",     "actuator_effort",  "joint_velocity", "action_rate",    "action_smooth",
     "limit_violations", "foot_slip",       "foot_impact",  "illegal_contact",  "feet_air_time",
-    "gait_contact",    "gait_joint_reference", "joint_deviation", "feet_stumble"};
+    "gait_contact",    "gait_joint_reference", "joint_deviation", "feet_stumble",
+    "sole_flush"};
 
 double positive(double x) { return x > 0.0 ? x : 0.0; }
 
@@ -47,6 +50,7 @@ RewardParams read_reward_params(const ConfigNode& node) {
   r.read("gait_knee_amplitude_rad", &p.gait_knee_amplitude_rad);
   r.read("gait_ramp_s", &p.gait_ramp_s);
   r.read("stumble_force_ratio", &p.stumble_force_ratio);
+  r.read("sole_flush_tolerance_m", &p.sole_flush_tolerance_m);
   if (auto joints = r.child("joint_deviation_joints")) {
     if (joints->is_map()) {
       for (const std::string& pattern : joints->keys()) {
@@ -78,6 +82,8 @@ RewardParams read_reward_params(const ConfigNode& node) {
     node.fail_key("yaw_rate_window_s", "expected a window >= 0 s (0: each step's own yaw rate)");
   if (!(p.stumble_force_ratio > 0 && std::isfinite(p.stumble_force_ratio)))
     node.fail_key("stumble_force_ratio", "expected a positive ratio of horizontal to vertical contact force");
+  if (!(p.sole_flush_tolerance_m > 0 && p.sole_flush_tolerance_m < SoleScanConfig{}.start_above_m))
+    node.fail_key("sole_flush_tolerance_m", "expected a tolerance in (0, 0.10) m, under the sole scan's start above the sole");
   if (!(p.feet_air_time_cap_s > 0)) node.fail_key("feet_air_time_cap_s", "expected a positive cap (s)");
   if (!(p.gait_stance_fraction >= 0.5 && p.gait_stance_fraction < 1.0))
     node.fail_key("gait_stance_fraction", "expected a fraction of the period in [0.5, 1)");
@@ -212,6 +218,11 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   for (const auto& f : in.feet)
     stumbling |= f.contact_force_W.head<2>().norm() > p.stumble_force_ratio * std::abs(f.contact_force_W.z());
   set(RewardTerm::kFeetStumble, stumbling ? 1.0 : 0.0);
+  double unflush = 0.0;
+  for (const auto& f : in.feet) {
+    if (f.stance) unflush += sole_violation_fraction(f.sole_deviation_m, -p.sole_flush_tolerance_m, p.sole_flush_tolerance_m);
+  }
+  set(RewardTerm::kSoleFlush, unflush);
   if (p.gait_ramp_s > 0) {
     const double ramp = std::min(1.0, in.episode_time_s / p.gait_ramp_s);
     t[static_cast<std::size_t>(RewardTerm::kGaitContact)] *= ramp;

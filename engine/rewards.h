@@ -65,18 +65,27 @@ enum class RewardTerm : int {
   // fall at the paper's 10 cm steps the same way: both toes against the first riser, the soles
   // pinned at one x while the base goes on over them; no other term says a foot is blocked.
   kFeetStumble,
+  // Not in the paper's table (weight 0 by default; a penalty): the foot-sole scan with a tight
+  // band. Summed over the feet in stance, the fraction of a sole's rays whose terrain lies more
+  // than sole_flush_tolerance_m above or below the sole plane (a missed ray counts). A sole lying
+  // flat on a tread, on level ground or along a slope scores 0 whatever the surface's tilt; one
+  // that bridges a tread's front edge toe-up, or overhangs it, does not. Why: on the 3 cm stairs
+  // the height low start lands its soles 0.17-0.23 rad toe-up across the tread's edge, where the
+  // corner pushes them back down the flight (session 23), and the paper's band (-0.11, +0.02 m)
+  // lets that pass: its lowest ray is then about 2 cm below the sole.
+  kSoleFlush,
 };
-inline constexpr int kNumRewardTerms = 19;
+inline constexpr int kNumRewardTerms = 20;
 // The paper's names ("lin_vel_xy", ..., "illegal_contact"), then "feet_air_time",
-// "gait_contact", "gait_joint_reference", "joint_deviation" and "feet_stumble": the CSV column
-// names of every log.
+// "gait_contact", "gait_joint_reference", "joint_deviation", "feet_stumble" and "sole_flush":
+// the CSV column names of every log.
 std::string_view reward_term_name(RewardTerm term);
 
 // Every default is the paper's value.
 struct RewardParams {
   std::array<double, kNumRewardTerms> weight = {0.6, 0.3, 0.5, 0.5, -1.0, -1.0, 1.0, 1.0,
                                                 -0.04, -0.02, -0.2, -0.2, -0.05, -0.5, 0.0, 0.0, 0.0, 0.0,
-                                                0.0};
+                                                0.0, 0.0};
   double sigma_v_mps = 0.63;
   double sigma_w_radps = 0.63;
   // The yaw-rate term compares the command with the base's yaw rate averaged over this window
@@ -106,6 +115,10 @@ struct RewardParams {
   // steepest slope, rise/run 0.60 at level 9, is 31 degrees). legged_gym takes 5 on the whole
   // contact force, whose horizontal part also holds friction of up to mu |F_z|; ours has none.
   double stumble_force_ratio = 2.0;
+  // sole_flush: a ray's terrain within this of the sole plane, above or below, is flush (m). 1.5
+  // cm holds a sole pressed into level ground (contact penetration is under 1 cm) and is half
+  // the 3 cm riser of the training grid's level 0; it must be under the scan's 0.10 m start.
+  double sole_flush_tolerance_m = 0.015;
   // gait_contact and gait_joint_reference are scaled by min(1, episode time / gait_ramp_s), so the
   // schedule asks for its first swing gradually (0: in full from the first step). Why: the clock
   // starts every episode at phase 0, where the right foot's swing begins 0.08 s later (a 0.8 s

@@ -61,6 +61,8 @@ TEST(Env, StandsStillUnderZeroActions) {
     EXPECT_LT(f.contact_force_W.head<2>().norm(), 1e-3 * f.normal_force_n);
   }
   EXPECT_EQ(env.step(zero).reward.term[static_cast<int>(RewardTerm::kFeetStumble)], 0.0);
+  // and both soles lie flush with it: every scan ray within sole_flush's 1.5 cm
+  EXPECT_EQ(env.step(zero).reward.term[static_cast<int>(RewardTerm::kSoleFlush)], 0.0);
   // standing still at a zero command scores full tracking and no penalty for height
   const StepResult r = env.step(zero);
   EXPECT_GT(r.reward.term[static_cast<int>(RewardTerm::kLinVelXY)], 0.95);
@@ -518,7 +520,11 @@ TEST(Env, TheFeetsContactForceIsNormalToTheFaceTheyStandOn) {
     for (int i = 0; i < 25; ++i) {  // 0.5 s: the feet settle onto the incline
       const StepResult r = env.step(zero);
       ASSERT_FALSE(r.done()) << "terminated (" << to_string(r.termination) << ") at step " << i;
-      if (i >= 20) stumble_at.push_back({ratio, r.reward.term[static_cast<int>(RewardTerm::kFeetStumble)]});
+      if (i >= 20) {
+        stumble_at.push_back({ratio, r.reward.term[static_cast<int>(RewardTerm::kFeetStumble)]});
+        // the soles lie along the incline: flush with it, though 14 degrees off level
+        EXPECT_EQ(r.reward.term[static_cast<int>(RewardTerm::kSoleFlush)], 0.0) << "step " << i;
+      }
     }
     for (const auto& f : env.state().feet) {
       ASSERT_TRUE(f.contact);

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace unipoint {
 namespace {
@@ -316,6 +319,59 @@ TEST(Rewards, IllegalContactAndNamesAndConfig) {
   EXPECT_FALSE(p.slope_aligned_velocity);
   EXPECT_THROW(read_reward_params(ConfigNode::parse("weights: {lin_vel: 1}\n", "r.yaml")),
                ConfigError);
+}
+
+// A stance sole's rays in the scan's 7 x 3 grid (4 cm apart, x toe-ward), each column at the
+// deviation `column_m[i]` (terrain minus sole plane, m).
+std::vector<double> sole_columns(const std::array<double, 7>& column_m) {
+  std::vector<double> d;
+  for (double c : column_m)
+    for (int j = 0; j < 3; ++j) d.push_back(c);
+  return d;
+}
+
+// sole_flush counts a stance sole's rays farther than the tolerance from the sole plane. The
+// session-23 landing, worked out by hand: a 3 cm riser's top edge at x = 0, the sole resting on
+// it 0.2 rad toe-up (sole plane z = 0.2 x, small-angle), its centre 5 cm onto the upper tread;
+// the rays at x = -0.07 ... 0.17 meet the lower tread (z = -0.03) at the first two and the upper
+// tread (z = 0) at the rest. Only x = 0.01 and 0.05 lie within 1.5 cm: 5 of 7 columns are not
+// flush. The paper's band (-0.11, +0.02) passes every ray.
+TEST(Rewards, SoleFlushCountsRaysOffTheSolePlaneWhichThePapersBandLetsPass) {
+  RewardParams p;
+  RewardInputs in = standing();
+  in.feet.resize(2);
+  in.feet[0].stance = in.feet[1].stance = true;
+  const std::vector<double> flat = sole_columns({0.004, -0.002, 0.0, 0.003, -0.005, 0.001, 0.0});
+  const std::vector<double> toe_up_on_edge =
+      sole_columns({-0.016, -0.024, -0.002, -0.010, -0.018, -0.026, -0.034});
+  in.feet[0].sole_deviation_m = flat;
+  in.feet[1].sole_deviation_m = flat;
+  EXPECT_EQ(term(compute_rewards(p, in), RewardTerm::kSoleFlush), 0.0);
+  in.feet[1].sole_deviation_m = toe_up_on_edge;
+  RewardBreakdown b = compute_rewards(p, in);
+  EXPECT_NEAR(term(b, RewardTerm::kSoleFlush), 5.0 / 7.0, 1e-12);
+  EXPECT_EQ(term(b, RewardTerm::kFootSoleScan), 0.0) << "the paper's band lets the toe-up sole pass";
+  EXPECT_EQ(b.weighted[static_cast<int>(RewardTerm::kSoleFlush)], 0.0) << "weight 0 by default: not in the paper's table";
+  // the same sole level, its heel 7 cm over the edge: the two columns over the lower tread
+  in.feet[0].sole_deviation_m = sole_columns({-0.03, -0.03, 0.0, 0.0, 0.0, 0.0, 0.0});
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kSoleFlush), 2.0 / 7.0 + 5.0 / 7.0, 1e-12);
+  // a missed ray (nothing below) is not flush; a foot in the air is not counted at all
+  in.feet[0].sole_deviation_m = flat;
+  in.feet[0].sole_deviation_m[4] = std::numeric_limits<double>::quiet_NaN();
+  in.feet[1].stance = false;
+  EXPECT_NEAR(term(compute_rewards(p, in), RewardTerm::kSoleFlush), 1.0 / 21.0, 1e-12);
+  // a wider tolerance takes the toe-up sole as flush; the weight multiplies the sum
+  p = read_reward_params(ConfigNode::parse("weights: {sole_flush: -0.5}\nsole_flush_tolerance_m: 0.04\n", "r.yaml"));
+  in.feet[1].stance = true;
+  in.feet[0].sole_deviation_m = toe_up_on_edge;
+  in.feet[1].sole_deviation_m = sole_columns({-0.05, -0.016, -0.002, -0.010, -0.018, -0.026, 0.041});
+  b = compute_rewards(p, in);
+  EXPECT_NEAR(term(b, RewardTerm::kSoleFlush), 2.0 / 7.0, 1e-12);
+  EXPECT_NEAR(b.weighted[static_cast<int>(RewardTerm::kSoleFlush)], -0.5 * 2.0 / 7.0, 1e-12);
+  EXPECT_EQ(reward_term_name(RewardTerm::kSoleFlush), "sole_flush");
+  expect_refused_naming({"sole_flush_tolerance_m: 0\n", "sole_flush_tolerance_m: -0.01\n",
+                         "sole_flush_tolerance_m: 0.1\n", "sole_flush_tolerance_m: .nan\n"},
+                        "sole_flush_tolerance_m");
 }
 
 }  // namespace
