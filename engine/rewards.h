@@ -72,7 +72,8 @@ enum class RewardTerm : int {
   // that bridges a tread's front edge toe-up, or overhangs it, does not. Why: on the 3 cm stairs
   // the height low start lands its soles 0.17-0.23 rad toe-up across the tread's edge, where the
   // corner pushes them back down the flight (session 23), and the paper's band (-0.11, +0.02 m)
-  // lets that pass: its lowest ray is then about 2 cm below the sole.
+  // lets that pass: in the worked example of rewards_test the terrain lies 0.2-3.4 cm below the
+  // sole plane, well inside the band's 11 cm.
   kSoleFlush,
 };
 inline constexpr int kNumRewardTerms = 20;

@@ -203,6 +203,14 @@ TEST(PpoTrainer, ResumingFromACheckpointEqualsNotStopping) {
   train(tiny(4, 4), straight, false);
   const TrainSummary first = train(tiny(2, 2), resumed, false);
   EXPECT_EQ(first.iterations_done, 2);
+  // as if the run had been killed after logging iteration 2 but before its next checkpoint: the
+  // resume runs iteration 2 again and must log it once (until session 24 that row stayed too)
+  {
+    const std::string log = read_file(resumed / "log.csv");
+    const std::string last = log.substr(log.rfind('\n', log.size() - 2) + 1);
+    ASSERT_EQ(last.rfind("1,", 0), 0u) << last;
+    std::ofstream(resumed / "log.csv", std::ios::app) << "2," << last.substr(2);
+  }
   TrainConfig more = tiny(4, 2);
   more.threads = 2;  // threads may change between sessions without changing results
   const TrainSummary second = train(more, resumed, true);
