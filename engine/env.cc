@@ -544,9 +544,7 @@ RewardInputs Env::reward_inputs(const Eigen::VectorXd& action) const {
     fi.contact_time_s = f.contact_time_s;
     fi.air_time_s = f.air_time_s;
     fi.contact_force_W = f.contact_force_W;
-    // the paper's sole term and sole_flush both read the scan (the ablation turns off the first)
-    if (f.contact && (config_.rewards.foot_sole_scan ||
-                      config_.rewards.weight[static_cast<std::size_t>(RewardTerm::kSoleFlush)] != 0.0)) {
+    if (f.contact && reads_sole_scan(config_.rewards)) {
       scan_sole(*tile_.embree, f.X_WF, sole_cfg, &fi.sole_deviation_m, &scan_rays_, &scan_hits_);
     }
     in.feet.push_back(std::move(fi));

@@ -105,6 +105,10 @@ RewardParams read_reward_params(const ConfigNode& node) {
   return p;
 }
 
+bool reads_sole_scan(const RewardParams& p) {
+  return p.foot_sole_scan || p.weight[static_cast<std::size_t>(RewardTerm::kSoleFlush)] != 0.0;
+}
+
 double sole_violation_fraction(const std::vector<double>& d, double low, double high) {
   if (d.empty()) return 0.0;
   int bad = 0;
@@ -113,6 +117,16 @@ double sole_violation_fraction(const std::vector<double>& d, double low, double 
 }
 
 namespace {
+// Over the feet in stance, the sum of their soles' fractions of rays outside [low, high]: the
+// paper's sole term and sole_flush, with their own bands.
+double stance_sole_violations(const std::vector<FootRewardInputs>& feet, double low_m, double high_m) {
+  double sum = 0.0;
+  for (const auto& f : feet) {
+    if (f.stance) sum += sole_violation_fraction(f.sole_deviation_m, low_m, high_m);
+  }
+  return sum;
+}
+
 // Leg `leg`'s own phase in [0, 1): the right leg runs half a period behind the left.
 double leg_phase(int leg, double phase) {
   const double shifted = phase + 0.5 * leg;
@@ -149,9 +163,7 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   // foot-sole support integrity on stance feet; the paper's form carries the minus sign
   double sole = 0.0;
   if (p.foot_sole_scan) {
-    for (const auto& f : in.feet) {
-      if (f.stance) sole += sole_violation_fraction(f.sole_deviation_m, p.sole_band_low_m, p.sole_band_high_m);
-    }
+    sole = stance_sole_violations(in.feet, p.sole_band_low_m, p.sole_band_high_m);
     if (in.sole_doubled) sole *= p.sole_doubling;
   }
   set(RewardTerm::kFootSoleScan, -sole);
@@ -218,11 +230,7 @@ RewardBreakdown compute_rewards(const RewardParams& p, const RewardInputs& in) {
   for (const auto& f : in.feet)
     stumbling |= f.contact_force_W.head<2>().norm() > p.stumble_force_ratio * std::abs(f.contact_force_W.z());
   set(RewardTerm::kFeetStumble, stumbling ? 1.0 : 0.0);
-  double unflush = 0.0;
-  for (const auto& f : in.feet) {
-    if (f.stance) unflush += sole_violation_fraction(f.sole_deviation_m, -p.sole_flush_tolerance_m, p.sole_flush_tolerance_m);
-  }
-  set(RewardTerm::kSoleFlush, unflush);
+  set(RewardTerm::kSoleFlush, stance_sole_violations(in.feet, -p.sole_flush_tolerance_m, p.sole_flush_tolerance_m));
   if (p.gait_ramp_s > 0) {
     const double ramp = std::min(1.0, in.episode_time_s / p.gait_ramp_s);
     t[static_cast<std::size_t>(RewardTerm::kGaitContact)] *= ramp;

@@ -204,6 +204,10 @@ struct RewardBreakdown {
 
 RewardBreakdown compute_rewards(const RewardParams& params, const RewardInputs& in);
 
+// Whether compute_rewards reads FootRewardInputs::sole_deviation_m under `params`: the paper's
+// sole term (unless ablated) or a nonzero sole_flush weight. The env casts the scan only then.
+bool reads_sole_scan(const RewardParams& params);
+
 // The fraction of a sole's rays outside [low, high] (a missed ray counts as a violation).
 double sole_violation_fraction(const std::vector<double>& deviation_m, double low_m, double high_m);
 

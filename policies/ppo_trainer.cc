@@ -288,10 +288,9 @@ class Trainer {
     }
     std::unique_ptr<TrainingLog> log;
     if (rank_ == 0)
-      // a resume keeps the rows of the iterations its checkpoint holds, 0 .. iteration_ - 1: a
-      // run killed between checkpoints logged later ones, which this session runs again
-      log = std::make_unique<TrainingLog>(options_.out_dir / kLogFile, log_columns(),
-                                          options_.resume ? iteration_ - 1 : 0);
+      // a run killed between checkpoints logged iterations past its checkpoint's iteration_,
+      // which this session runs again
+      log = std::make_unique<TrainingLog>(options_.out_dir / kLogFile, log_columns(), iteration_);
     venv_->write_observations(&obs_);
     const Clock::time_point session_start = Clock::now();
     const double wall_before = wall_time_s_;

@@ -61,7 +61,7 @@ std::string format_log_number(double v) {
 }
 
 TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> columns,
-                         long keep_through_iteration)
+                         long first_new_iteration)
     : path_(std::move(path)), columns_(std::move(columns)) {
   const std::string header = join(columns_);
   if (std::filesystem::exists(path_)) {
@@ -84,8 +84,7 @@ TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> co
       const long iteration = std::strtol(line.c_str(), nullptr, 10);
       std::vector<std::string> cells = split_csv_line(line);
       // a torn last line (crash mid-write) has fewer cells: drop it with the later rows
-      if (keep_through_iteration >= 0 &&
-          (iteration > keep_through_iteration || cells.size() != old_columns.size()))
+      if (iteration >= first_new_iteration || cells.size() != old_columns.size())
         continue;
       if (!from.empty()) {
         if (cells.size() != old_columns.size()) continue;  // torn: nothing to migrate

@@ -30,13 +30,14 @@ using LogRow = std::vector<std::pair<std::string, double>>;
 
 class TrainingLog {
  public:
-  // Opens `path` for appending. With `keep_through_iteration` >= 0, rows whose iteration is
-  // greater are dropped first. A log written before some reward_* columns existed (this build's
+  // Opens `path` for appending, first dropping the rows whose iteration is `first_new_iteration`
+  // or later (and a torn last line): this session logs those again. A resume passes its
+  // checkpoint's iteration count, a new run 0. A log written before some reward_* columns existed (this build's
   // columns less those, in order) is rewritten with them, 0 in the old rows: the terms did not
   // exist, so their weighted value was 0. Any other header that differs from `columns` is an
   // error naming the file.
   TrainingLog(std::filesystem::path path, std::vector<std::string> columns,
-              long keep_through_iteration);
+              long first_new_iteration);
   ~TrainingLog();
   TrainingLog(const TrainingLog&) = delete;
   TrainingLog& operator=(const TrainingLog&) = delete;

@@ -82,7 +82,7 @@ TEST(TrainingLog, ResumeDropsLaterRowsAndATornLine) {
   const auto path = dir / "log.csv";
   const std::vector<std::string> cols{"iteration", "x"};
   {
-    TrainingLog log(path, cols, -1);
+    TrainingLog log(path, cols, 0);
     for (int i = 0; i < 5; ++i) log.append({{"iteration", i}, {"x", 0.5 * i}});
   }
   {
@@ -90,7 +90,7 @@ TEST(TrainingLog, ResumeDropsLaterRowsAndATornLine) {
     torn << "5";  // a crash in the middle of a row
   }
   {
-    TrainingLog log(path, cols, 2);  // resumed from the checkpoint after iteration 2
+    TrainingLog log(path, cols, 3);  // resumed from the checkpoint after iteration 2
     log.append({{"iteration", 3}, {"x", 7.0}});
   }
   const LogTable t = read_training_log(path);
@@ -106,6 +106,14 @@ TEST(TrainingLog, ResumeDropsLaterRowsAndATornLine) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
   }
   EXPECT_THROW(TrainingLog(path, cols, 3).append({{"iteration", 4}}), std::logic_error);
+  // a new run in a folder whose earlier run died before its first checkpoint starts the log anew
+  {
+    TrainingLog log(path, cols, 0);
+    log.append({{"iteration", 0}, {"x", 9.0}});
+  }
+  const LogTable fresh = read_training_log(path);
+  ASSERT_EQ(fresh.rows.size(), 1u);
+  EXPECT_EQ(fresh.rows[0][1], 9.0);
 }
 
 TEST(TrainingLog, ALogFromBeforeAddedRewardTermsOrTheSymmetryLossIsMigratedOnResume) {
@@ -117,7 +125,7 @@ TEST(TrainingLog, ALogFromBeforeAddedRewardTermsOrTheSymmetryLossIsMigratedOnRes
   // this build logs two more reward terms, one between and one after the old ones
   const std::vector<std::string> cols{"iteration", "reward_new", "reward_a", "reward_later", "episodes"};
   {
-    TrainingLog log(path, cols, 1);  // resumed after iteration 1
+    TrainingLog log(path, cols, 2);  // resumed after iteration 1
     log.append({{"iteration", 2}, {"reward_new", 9}, {"reward_a", 8}, {"reward_later", 7}, {"episodes", 6}});
   }
   EXPECT_EQ(read_file(path),
@@ -131,7 +139,7 @@ TEST(TrainingLog, ALogFromBeforeAddedRewardTermsOrTheSymmetryLossIsMigratedOnRes
   // the symmetry loss column came later too: the runs before it applied none
   write_file_atomic(path, "iteration,action_std\n0,0.3\n");
   {
-    TrainingLog log(path, {"iteration", "action_std", "symmetry_loss"}, 0);
+    TrainingLog log(path, {"iteration", "action_std", "symmetry_loss"}, 1);
     log.append({{"iteration", 1}, {"action_std", 0.25}, {"symmetry_loss", 0.5}});
   }
   EXPECT_EQ(read_file(path), "iteration,action_std,symmetry_loss\n0,0.3,0\n1,0.25,0.5\n");
