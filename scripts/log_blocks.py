@@ -17,6 +17,7 @@ MEANS = [("lin_vel_xy", "reward_lin_vel_xy"), ("yaw_rate", "reward_yaw_rate"),
          ("level", "mean_level"), ("gait_contact", "reward_gait_contact"),
          ("air_time", "reward_feet_air_time"), ("joint_ref", "reward_gait_joint_reference"),
          ("joint_dev", "reward_joint_deviation"), ("sole_flush", "reward_sole_flush"),
+         ("orientation", "reward_base_orientation"),
          ("std", "action_std"), ("lr", "learning_rate"), ("steps/s", "train_steps_per_s")]
 WEIGHTED = [("falls", "fall_rate"), ("length_s", "mean_episode_length_s")]
 

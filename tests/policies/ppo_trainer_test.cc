@@ -195,6 +195,35 @@ TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
   EXPECT_TRUE(c.env.domain_randomization);  // the paper's recipe keeps every randomization on
 }
 
+// Every committed recipe is a file some card or README names in a command; one with a key that
+// no longer exists, or a value out of range, would fail only when someone reran that command.
+TEST(TrainConfig, EveryCommittedRecipeFileReads) {
+  const std::filesystem::path dir = std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    EXPECT_NO_THROW(read_train_config(ConfigNode::load_file(entry.path()))) << entry.path();
+  }
+  EXPECT_GE(files, 17);  // the 17 recipes of sessions 3-25
+}
+
+// Deviation 21 is the low start with a narrower base-orientation Gaussian and nothing else that
+// the rewards read.
+TEST(TrainConfig, TheSigmaGRecipeIsTheLowStartWithANarrowerOrientationTerm) {
+  const std::filesystem::path dir = std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs";
+  const TrainConfig low = read_train_config(ConfigNode::load_file(dir / "perceptive_upright_low_start.yaml"));
+  const TrainConfig narrow =
+      read_train_config(ConfigNode::load_file(dir / "perceptive_upright_low_start_sigma_g.yaml"));
+  EXPECT_DOUBLE_EQ(low.env.rewards.sigma_g, 1.0);  // the paper's
+  EXPECT_DOUBLE_EQ(narrow.env.rewards.sigma_g, 0.25);
+  EXPECT_EQ(narrow.env.rewards.weight, low.env.rewards.weight);
+  EXPECT_EQ(narrow.env.rewards.joint_deviation_joints, low.env.rewards.joint_deviation_joints);
+  EXPECT_EQ(narrow.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
+  EXPECT_EQ(narrow.num_envs, low.num_envs);
+  EXPECT_EQ(narrow.curriculum.level0_values, low.curriculum.level0_values);
+}
+
 // The uninterrupted run checkpoints only at its end, so the resumed run's episodes must carry on
 // through the checkpoint at iteration 2 as the straight run's did (they last longer than the 8
 // steps of an iteration): a checkpoint that restarted them, as until session 11, fails this.
