@@ -87,7 +87,6 @@ TrainingLog::TrainingLog(std::filesystem::path path, std::vector<std::string> co
       if (iteration >= first_new_iteration || cells.size() != old_columns.size())
         continue;
       if (!from.empty()) {
-        if (cells.size() != old_columns.size()) continue;  // torn: nothing to migrate
         // the added terms did not exist in that run: their weighted value was 0
         std::vector<std::string> migrated;
         for (const int i : from) migrated.push_back(i < 0 ? "0" : cells[static_cast<std::size_t>(i)]);

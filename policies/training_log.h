@@ -32,10 +32,10 @@ class TrainingLog {
  public:
   // Opens `path` for appending, first dropping the rows whose iteration is `first_new_iteration`
   // or later (and a torn last line): this session logs those again. A resume passes its
-  // checkpoint's iteration count, a new run 0. A log written before some reward_* columns existed (this build's
-  // columns less those, in order) is rewritten with them, 0 in the old rows: the terms did not
-  // exist, so their weighted value was 0. Any other header that differs from `columns` is an
-  // error naming the file.
+  // checkpoint's iteration count, a new run 0. A log written before some reward_* columns
+  // existed (this build's columns less those, in order) is rewritten with them, 0 in the old
+  // rows: the terms did not exist, so their weighted value was 0. Any other header that differs
+  // from `columns` is an error naming the file.
   TrainingLog(std::filesystem::path path, std::vector<std::string> columns,
               long first_new_iteration);
   ~TrainingLog();

@@ -179,9 +179,14 @@ TEST(TrainConfig, UnknownKeysAndBadValuesNameFileAndKey) {
   EXPECT_NE(message("curriculum:\n  terrain_weights: 3\n").find("terrain_weights"), std::string::npos);
 }
 
+// The committed training recipes.
+std::filesystem::path recipe_dir() { return std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs"; }
+TrainConfig read_recipe(const std::string& file) {
+  return read_train_config(ConfigNode::load_file(recipe_dir() / file));
+}
+
 TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
-  const TrainConfig c = read_train_config(ConfigNode::load_file(
-      std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs/unified.yaml"));
+  const TrainConfig c = read_recipe("unified.yaml");
   EXPECT_EQ(c.num_envs, 128);
   EXPECT_EQ(c.learn_threads, 1);
   EXPECT_EQ(c.update_workers, 2);
@@ -198,9 +203,8 @@ TEST(TrainConfig, TheUnifiedRecipeFileReadsAsDocumented) {
 // Every committed recipe is a file some card or README names in a command; one with a key that
 // no longer exists, or a value out of range, would fail only when someone reran that command.
 TEST(TrainConfig, EveryCommittedRecipeFileReads) {
-  const std::filesystem::path dir = std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs";
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+  for (const auto& entry : std::filesystem::directory_iterator(recipe_dir())) {
     if (entry.path().extension() != ".yaml") continue;
     ++files;
     EXPECT_NO_THROW(read_train_config(ConfigNode::load_file(entry.path()))) << entry.path();
@@ -211,10 +215,8 @@ TEST(TrainConfig, EveryCommittedRecipeFileReads) {
 // Deviation 21 is the low start with a narrower base-orientation Gaussian and nothing else that
 // the rewards read.
 TEST(TrainConfig, TheSigmaGRecipeIsTheLowStartWithANarrowerOrientationTerm) {
-  const std::filesystem::path dir = std::filesystem::path(UNIPOINT_SOURCE_DIR) / "policies/configs";
-  const TrainConfig low = read_train_config(ConfigNode::load_file(dir / "perceptive_upright_low_start.yaml"));
-  const TrainConfig narrow =
-      read_train_config(ConfigNode::load_file(dir / "perceptive_upright_low_start_sigma_g.yaml"));
+  const TrainConfig low = read_recipe("perceptive_upright_low_start.yaml");
+  const TrainConfig narrow = read_recipe("perceptive_upright_low_start_sigma_g.yaml");
   EXPECT_DOUBLE_EQ(low.env.rewards.sigma_g, 1.0);  // the paper's
   EXPECT_DOUBLE_EQ(narrow.env.rewards.sigma_g, 0.25);
   EXPECT_EQ(narrow.env.rewards.weight, low.env.rewards.weight);
