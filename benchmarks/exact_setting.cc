@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <variant>
 
 #include "terrains/difficulty_table.h"
 
@@ -49,14 +50,26 @@ ExactSetting read_exact_setting(const ConfigNode& node) {
     node.fail_key("direction", "expected 'forward' or 'backward'");
   }
   s.backward = direction == "backward";
+  if (r.has("tread")) {
+    // a geometry value, not a difficulty parameter: how deep a tread is against the robot's
+    // 0.27 m sole decides where a whole foot fits (robots/README.md)
+    if (s.type != TerrainType::kStairs) {
+      node.fail_key("tread", "only a stairs setting has a tread; this one is '" + terrain + "'");
+    }
+    s.stairs_tread_m = r.require<double>("tread");
+    if (!(s.stairs_tread_m > 0.0) || !std::isfinite(s.stairs_tread_m)) {
+      node.fail_key("tread", "expected a positive depth in metres");
+    }
+  }
   r.finish();
   return s;
 }
 
 TerrainMesh make_setting_tile(const ExactSetting& setting, std::uint64_t seed,
                               const TrackLayout& layout) {
-  TerrainMesh mesh =
-      generate_tile(params_with_difficulty(setting.type, setting.values), seed, -1, layout);
+  TerrainParams params = params_with_difficulty(setting.type, setting.values);
+  if (setting.stairs_tread_m > 0.0) std::get<StairsParams>(params).tread_m = setting.stairs_tread_m;
+  TerrainMesh mesh = generate_tile(params, seed, -1, layout);
   if (setting.backward) reverse_track_direction(&mesh);
   return mesh;
 }

@@ -21,16 +21,20 @@ struct ExactSetting {
                               // (slope: rise over run)
   bool backward = false;      // walked backward: spawn at the +x end, command -v_x, success =
                               // crossing the goal line in -x
+  double stairs_tread_m = 0;  // stairs only, `tread:`: the tread depth; 0 keeps the generator's
+                              // (StairsParams, 0.30 m)
 };
 
-// One `settings:` entry: {name, terrain, <parameter>: value..., direction: forward|backward}.
+// One `settings:` entry: {name, terrain, <parameter>: value..., direction: forward|backward,
+// tread: m (stairs only)}.
 // The parameters are the type's names of the difficulty table (`unipoint terrain list`), in
 // metres; a slope may give `incline_deg` instead of `incline_rise_over_run`. Errors name the
 // key and what was expected.
 ExactSetting read_exact_setting(const ConfigNode& node);
 
-// The setting's tile: generate_tile(params_with_difficulty(...), seed, -1), reversed for a
-// backward setting (reverse_track_direction). Its metadata has exact_parameters = true.
+// The setting's tile: generate_tile(params_with_difficulty(...), seed, -1) with the setting's
+// tread if it has one, reversed for a backward setting (reverse_track_direction). Its metadata
+// has exact_parameters = true and the tread among its geometry values.
 TerrainMesh make_setting_tile(const ExactSetting& setting, std::uint64_t seed,
                               const TrackLayout& layout = {});
 

@@ -1,4 +1,4 @@
-// The exact-value settings of the realworld and occlusion protocols: each tile, measured by ray
+// The exact-value settings of the shipped protocols: each tile, measured by ray
 // casts into its Embree scene (not read from its metadata), has the dimension its setting states
 // (+-1 cm, +-0.5 deg); backward settings are walked from the far end; bad settings are refused
 // with messages that name the key.
@@ -92,6 +92,19 @@ std::vector<Measured> measure(const ExactSetting& s, const TerrainMesh& mesh,
       for (std::size_t i = 1; i < levels.size(); ++i) {
         out.push_back({"riser " + std::to_string(i), std::abs(levels[i] - levels[i - 1]),
                        s.values[0], kCm});
+      }
+      // every tread of both flights, as the run of the axis where the ground is at its height
+      // (the landing, at the top, is not a tread)
+      const StairsParams defaults;
+      const double tread = s.stairs_tread_m > 0 ? s.stairs_tread_m : defaults.tread_m;
+      for (int i = 1; i < defaults.risers; ++i) {
+        const double z = i * s.values[0];
+        const auto treads = runs(scene, {x_min, 0}, {1, 0}, x_len,
+                                 [z](double h) { return std::abs(h - z) < 2e-3; });
+        EXPECT_EQ(treads.size(), 2u) << "tread " << i << ": one on the way up, one down";
+        for (const auto& t : treads) {
+          out.push_back({"tread " + std::to_string(i), t.length(), tread, kCm});
+        }
       }
       break;
     }
@@ -190,6 +203,20 @@ TEST(ExactSetting, OcclusionTilesHaveTheirStatedDimensionsByRayCast) {
 
 TEST(ExactSetting, LowObstacleTilesHaveTheirStatedDimensionsByRayCast) {
   check_protocol_tiles("low_obstacles", 10, 0.1);
+}
+
+// Nine stairs: 3, 6 and 10 cm risers on the generator's 0.30 m treads and on 0.40 and 0.50 m
+// ones (`tread:`), each tread measured along the axis.
+TEST(ExactSetting, StairsTreadTilesHaveTheirStatedDimensionsByRayCast) {
+  check_protocol_tiles("stairs_tread", 9, 0.1);
+  const Protocol p = load_protocol("stairs_tread");
+  EXPECT_EQ(p.settings[0].stairs_tread_m, 0.0) << "no tread key: the generator's";
+  EXPECT_EQ(p.settings[2].stairs_tread_m, 0.50);
+  // a deeper tread makes a longer flight and so a later goal line, with a longer time limit
+  const TerrainMesh t30 = make_setting_tile(p.settings[3], p.run_seed);
+  const TerrainMesh t50 = make_setting_tile(p.settings[5], p.run_seed);
+  EXPECT_NEAR(t50.meta.goal_x - t30.meta.goal_x, 10 * (0.50 - 0.30), 1e-9);
+  EXPECT_GT(t50.meta.time_limit_s, t30.meta.time_limit_s);
 }
 
 // The flat track (benchmarks/protocols/flat.yaml) has nothing to step over: along the axis and
@@ -294,6 +321,11 @@ TEST(ExactSetting, BadSettingsAreRefusedNamingTheKey) {
   EXPECT_THAT(error_of(head + "terrains: [gap]\nsettings:\n  - {name: g, terrain: gap, "
                               "gap_width: 0.5}\n"),
               HasSubstr("not both"));
+  EXPECT_THAT(error_of(head + "settings:\n  - {name: g, terrain: gap, gap_width: 0.5, tread: 0.4}\n"),
+              HasSubstr("only a stairs setting has a tread"));
+  EXPECT_THAT(error_of(head + "settings:\n  - {name: s, terrain: stairs, step_height: 0.1, "
+                              "tread: -0.4}\n"),
+              HasSubstr("key 'settings[0].tread': expected a positive depth"));
   EXPECT_THAT(error_of(head + "settings: []\n"), HasSubstr("at least one setting"));
 }
 
