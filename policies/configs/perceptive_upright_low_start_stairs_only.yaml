@@ -8,8 +8,9 @@
 #   stairs environments were at level 1 at any time. Is it the lack of 6 cm episodes? Not a recipe
 #   to adopt (the other seven types are not trained), a probe of what the policy can learn.
 #   unipoint train --policy height --config policies/configs/perceptive_upright_low_start_stairs_only.yaml \
-#     --init-from policies/checkpoints/history/height_low_start-1500-s26 --action-std 0.28 --seed 1 \
+#     --init-from RUN_AT_1500 --action-std 0.28 --seed 1 \
 #     --iterations 270 --out NEW
+#   RUN_AT_1500: the run folder (with trainer_state.pt) of history/height_low_start{,_s2}-1500-s26.
 num_envs: 256
 threads: 2
 learn_threads: 1

@@ -23,6 +23,7 @@
 #include "policies/ppo_trainer.h"
 #include "policies/training_log.h"
 #include "robots/sagittal_mirror.h"
+#include "terrains/curriculum.h"
 
 namespace unipoint {
 namespace {
@@ -209,7 +210,7 @@ TEST(TrainConfig, EveryCommittedRecipeFileReads) {
     ++files;
     EXPECT_NO_THROW(read_train_config(ConfigNode::load_file(entry.path()))) << entry.path();
   }
-  EXPECT_GE(files, 17);  // the 17 recipes of sessions 3-25
+  EXPECT_GE(files, 18);  // the 18 recipes of sessions 3-26
 }
 
 // Deviation 21 is the low start with a narrower base-orientation Gaussian and nothing else that
@@ -224,6 +225,24 @@ TEST(TrainConfig, TheSigmaGRecipeIsTheLowStartWithANarrowerOrientationTerm) {
   EXPECT_EQ(narrow.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
   EXPECT_EQ(narrow.num_envs, low.num_envs);
   EXPECT_EQ(narrow.curriculum.level0_values, low.curriculum.level0_values);
+}
+
+// Deviation 22 is the low start with every environment on stairs, and nothing else changed.
+TEST(TrainConfig, TheStairsOnlyRecipeIsTheLowStartOnStairsAlone) {
+  const TrainConfig low = read_recipe("perceptive_upright_low_start.yaml");
+  const TrainConfig stairs = read_recipe("perceptive_upright_low_start_stairs_only.yaml");
+  EXPECT_EQ(low.curriculum.type_weights, kEqualTerrainWeights);
+  RandomEngine rng(1);
+  const TerrainCurriculum curriculum(stairs.num_envs, stairs.curriculum, rng);
+  for (int e = 0; e < stairs.num_envs; ++e) {
+    ASSERT_EQ(curriculum.type(e), TerrainType::kStairs) << "environment " << e;
+    EXPECT_EQ(curriculum.level(e), 0);
+  }
+  EXPECT_EQ(stairs.env.rewards.weight, low.env.rewards.weight);
+  EXPECT_DOUBLE_EQ(stairs.env.rewards.sigma_g, low.env.rewards.sigma_g);
+  EXPECT_EQ(stairs.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
+  EXPECT_EQ(stairs.num_envs, low.num_envs);
+  EXPECT_EQ(stairs.curriculum.level0_values, low.curriculum.level0_values);
 }
 
 // The uninterrupted run checkpoints only at its end, so the resumed run's episodes must carry on
