@@ -8,8 +8,8 @@
 #   pitch, in means over 1 s, is -0.01 to -0.07 rad (nose up) on the flat approach and -0.06 to
 #   -0.21 rad over the flight (lowest -0.22 to -0.29 in the three that did not fall); the
 #   flush-sole runs of session 24 climb the same way. Its weight stays behind the foot it has just
-#   put on the higher tread. At the paper's sigma a 0.15 rad lean costs 0.02 of a step's reward. Does an upright
-#   pelvis bring the weight over the higher foot?
+#   put on the higher tread. At the paper's sigma a 0.15 rad lean costs 0.02 of a step's reward.
+#   Does an upright pelvis bring the weight over the higher foot?
 #   unipoint train --policy height --config policies/configs/perceptive_upright_low_start_sigma_g.yaml \
 #     --init-from policies/checkpoints/blind_gait --action-std 0.275 --seed 1 --iterations 270 --out NEW
 num_envs: 256

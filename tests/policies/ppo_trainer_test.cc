@@ -213,6 +213,16 @@ TEST(TrainConfig, EveryCommittedRecipeFileReads) {
   EXPECT_GE(files, 18);  // the 18 recipes of sessions 3-26
 }
 
+// The parts of two recipes that the low-start variants keep: reward weights, joint-deviation
+// patterns and scales, environment count and the grid's level-0 values.
+void expect_same_rewards_and_grid(const TrainConfig& variant, const TrainConfig& low) {
+  EXPECT_EQ(variant.env.rewards.weight, low.env.rewards.weight);
+  EXPECT_EQ(variant.env.rewards.joint_deviation_joints, low.env.rewards.joint_deviation_joints);
+  EXPECT_EQ(variant.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
+  EXPECT_EQ(variant.num_envs, low.num_envs);
+  EXPECT_EQ(variant.curriculum.level0_values, low.curriculum.level0_values);
+}
+
 // Deviation 21 is the low start with a narrower base-orientation Gaussian and nothing else that
 // the rewards read.
 TEST(TrainConfig, TheSigmaGRecipeIsTheLowStartWithANarrowerOrientationTerm) {
@@ -220,11 +230,7 @@ TEST(TrainConfig, TheSigmaGRecipeIsTheLowStartWithANarrowerOrientationTerm) {
   const TrainConfig narrow = read_recipe("perceptive_upright_low_start_sigma_g.yaml");
   EXPECT_DOUBLE_EQ(low.env.rewards.sigma_g, 1.0);  // the paper's
   EXPECT_DOUBLE_EQ(narrow.env.rewards.sigma_g, 0.25);
-  EXPECT_EQ(narrow.env.rewards.weight, low.env.rewards.weight);
-  EXPECT_EQ(narrow.env.rewards.joint_deviation_joints, low.env.rewards.joint_deviation_joints);
-  EXPECT_EQ(narrow.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
-  EXPECT_EQ(narrow.num_envs, low.num_envs);
-  EXPECT_EQ(narrow.curriculum.level0_values, low.curriculum.level0_values);
+  expect_same_rewards_and_grid(narrow, low);
 }
 
 // Deviation 22 is the low start with every environment on stairs, and nothing else changed.
@@ -238,11 +244,8 @@ TEST(TrainConfig, TheStairsOnlyRecipeIsTheLowStartOnStairsAlone) {
     ASSERT_EQ(curriculum.type(e), TerrainType::kStairs) << "environment " << e;
     EXPECT_EQ(curriculum.level(e), 0);
   }
-  EXPECT_EQ(stairs.env.rewards.weight, low.env.rewards.weight);
   EXPECT_DOUBLE_EQ(stairs.env.rewards.sigma_g, low.env.rewards.sigma_g);
-  EXPECT_EQ(stairs.env.rewards.joint_deviation_scales, low.env.rewards.joint_deviation_scales);
-  EXPECT_EQ(stairs.num_envs, low.num_envs);
-  EXPECT_EQ(stairs.curriculum.level0_values, low.curriculum.level0_values);
+  expect_same_rewards_and_grid(stairs, low);
 }
 
 // The uninterrupted run checkpoints only at its end, so the resumed run's episodes must carry on
